@@ -1,0 +1,24 @@
+cmake_minimum_required(VERSION 3.25)
+project(pic18sim VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+enable_testing()
+
+# Generated register header and register table (toolchain/gen).
+add_subdirectory(toolchain/gen)
+# LLVM pass plugin, cost tables, firmware runtime stub, pic18-cc, pic18_add_firmware().
+add_subdirectory(toolchain)
+# The MCU model: core, loader, peripherals, recorders.
+add_subdirectory(periph)
+add_subdirectory(apps)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,61 @@
+/* The contract between a firmware shared object built by pic18-cc and the
+ * simulator that loads it.  Plain C so that both the firmware runtime stub
+ * (C, compiled into every firmware) and the simulator (C++) include it.
+ *
+ * What the LLVM pass emits into firmware code:
+ *   - at each cost segment:   __pic18_clock.cycles += k;
+ *                             if (__pic18_clock.cycles >= __pic18_clock.horizon) __pic18_sync();
+ *   - each SFR byte access:   __pic18_sfr_read(addr) / __pic18_sfr_write(addr, value)
+ *   - a volatile access through a pointer it cannot resolve:
+ *                             __pic18_dyn_load(ptr, size) / __pic18_dyn_store(ptr, value, size)
+ *   - at a spin-loop header:  __pic18_spin(&loop_descriptor)
+ *   - the entry points renamed: __pic18_main, __pic18_isr_high, __pic18_isr_low
+ *   - the marker global:      __pic18_pass_info (a struct pic18_pass_info)
+ * The stub (pic18_fwrt.c) defines the globals and forwards the calls through
+ * the function table the loader installs in __pic18_rt. */
+#ifndef PIC18_ABI_H
+#define PIC18_ABI_H
+
+#include <stdint.h>
+
+#define PIC18_ABI_VERSION 1u
+#define PIC18_PASS_MAGIC 0x50313853u /* "S81P" */
+
+/* SFR space is modelled as the top of the 4 KiB data memory: 0xF00..0xFFF on
+ * the PIC18F258.  Firmware addresses registers as __pic18_sfr[addr]. */
+#define PIC18_DATA_SIZE 0x1000u
+#define PIC18_SFR_FIRST 0xF00u
+
+struct pic18_clock {
+    uint64_t cycles;  /* Tcy elapsed on this MCU, including the current segment */
+    uint64_t horizon; /* the cycle at which the simulator must get control */
+};
+
+/* One per spin loop the pass found: a loop with no side effects whose every
+ * iteration costs iter_cost Tcy and reads only the SFRs listed. */
+struct pic18_spin_loop {
+    uint32_t iter_cost;
+    uint32_t n_sfr_reads;
+    const uint16_t *sfr_reads; /* addresses the loop reads, n_sfr_reads of them */
+};
+
+struct pic18_pass_info {
+    uint32_t magic;       /* PIC18_PASS_MAGIC */
+    uint32_t abi_version; /* PIC18_ABI_VERSION */
+    const char *profile;  /* cost profile name, e.g. "xc8-pro" */
+    uint32_t has_isr_high;
+    uint32_t has_isr_low;
+};
+
+/* Filled by the loader, one per firmware instance. */
+struct pic18_rt {
+    uint32_t abi_version;
+    void *ctx;
+    uint8_t (*read)(void *ctx, uint16_t addr);
+    void (*write)(void *ctx, uint16_t addr, uint8_t value);
+    void (*sync)(void *ctx);
+    void (*spin)(void *ctx, const struct pic18_spin_loop *loop);
+    void (*fault)(void *ctx, const char *message); /* does not return */
+};
+
+#endif

@@ -1,0 +1,67 @@
+/* Firmware-side runtime stub, compiled (without the pass) into every firmware
+ * shared object.  It owns the per-instance globals the pass refers to and
+ * forwards simulator calls through the table the loader installs. */
+#include "pic18_abi.h"
+
+#include <stddef.h>
+
+#define EXPORT __attribute__((visibility("default")))
+
+EXPORT struct pic18_clock __pic18_clock = {0, 0};
+EXPORT const struct pic18_rt *__pic18_rt = NULL;
+EXPORT volatile uint8_t __pic18_sfr[PIC18_DATA_SIZE];
+
+uint8_t __pic18_sfr_read(uint16_t addr) { return __pic18_rt->read(__pic18_rt->ctx, addr); }
+
+void __pic18_sfr_write(uint16_t addr, uint8_t value) { __pic18_rt->write(__pic18_rt->ctx, addr, value); }
+
+void __pic18_sync(void) { __pic18_rt->sync(__pic18_rt->ctx); }
+
+void __pic18_spin(const struct pic18_spin_loop *loop) { __pic18_rt->spin(__pic18_rt->ctx, loop); }
+
+/* Offset of p inside SFR space, or -1 when p points elsewhere. */
+static long sfr_offset(const volatile void *p) {
+    ptrdiff_t off = (const volatile uint8_t *)p - __pic18_sfr;
+    return (off >= 0 && off < (ptrdiff_t)PIC18_DATA_SIZE) ? (long)off : -1;
+}
+
+static void check_sfr(long off, uint32_t size) {
+    if (off < (long)PIC18_SFR_FIRST || off + (long)size > (long)PIC18_DATA_SIZE)
+        __pic18_rt->fault(__pic18_rt->ctx, "pointer access to data memory outside SFR space");
+    if (size != 1 && size != 2 && size != 4)
+        __pic18_rt->fault(__pic18_rt->ctx, "SFR access through a pointer of unsupported width");
+}
+
+/* Multi-byte SFR accesses go low byte first on reads and high byte first on
+ * writes, the order XC8 uses for TMR1/TMR3/ADRES (see docs/architecture.md). */
+uint64_t __pic18_dyn_load(const volatile void *p, uint32_t size) {
+    long off = sfr_offset(p);
+    if (off < 0) {
+        switch (size) {
+        case 1: return *(const volatile uint8_t *)p;
+        case 2: return *(const volatile uint16_t *)p;
+        case 4: return *(const volatile uint32_t *)p;
+        default: return *(const volatile uint64_t *)p;
+        }
+    }
+    check_sfr(off, size);
+    uint64_t v = 0;
+    for (uint32_t i = 0; i < size; ++i)
+        v |= (uint64_t)__pic18_sfr_read((uint16_t)(off + i)) << (8 * i);
+    return v;
+}
+
+void __pic18_dyn_store(volatile void *p, uint64_t value, uint32_t size) {
+    long off = sfr_offset(p);
+    if (off < 0) {
+        switch (size) {
+        case 1: *(volatile uint8_t *)p = (uint8_t)value; return;
+        case 2: *(volatile uint16_t *)p = (uint16_t)value; return;
+        case 4: *(volatile uint32_t *)p = (uint32_t)value; return;
+        default: *(volatile uint64_t *)p = value; return;
+        }
+    }
+    check_sfr(off, size);
+    for (uint32_t i = size; i-- > 0;)
+        __pic18_sfr_write((uint16_t)(off + i), (uint8_t)(value >> (8 * i)));
+}
