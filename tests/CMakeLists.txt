@@ -1,1 +1,2 @@
-# filled in by its component
+add_subdirectory(gen)
+add_subdirectory(unit)
