@@ -1,1 +1,1 @@
-# filled in by its component
+add_subdirectory(pic18sim)

@@ -1,0 +1,116 @@
+#include "options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace pic18 {
+
+namespace {
+
+uint64_t parse_count(const std::string &opt, const std::string &v) {
+    errno = 0;
+    char *end = nullptr;
+    double d = std::strtod(v.c_str(), &end); // accepts 1e9 as well as 1000000000
+    if (v.empty() || *end || errno || !(d >= 1) || d > 1.8e19 || d != std::floor(d))
+        throw UsageError(opt + " wants a whole number of cycles >= 1, not '" + v + "'");
+    return static_cast<uint64_t>(d);
+}
+
+double parse_positive(const std::string &opt, const std::string &v) {
+    errno = 0;
+    char *end = nullptr;
+    double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end || errno || !(d > 0) || !std::isfinite(d))
+        throw UsageError(opt + " wants a positive number, not '" + v + "'");
+    return d;
+}
+
+std::vector<std::string> split_commas(const std::string &v) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    for (;;) {
+        std::size_t comma = v.find(',', start);
+        std::string item = v.substr(start, comma - start);
+        if (item.empty())
+            throw UsageError("--trace wants pin names separated by commas, like RC0,RC1");
+        out.push_back(item);
+        if (comma == std::string::npos)
+            return out;
+        start = comma + 1;
+    }
+}
+
+void check(const RunnerOptions &o) {
+    if (o.help)
+        return;
+    if (o.firmware.empty())
+        throw UsageError("no firmware given (see --help)");
+    if (o.cycles.has_value() == o.seconds.has_value())
+        throw UsageError("give exactly one of --cycles N and --seconds S");
+    if (o.vcd_path.empty() != o.trace_pins.empty())
+        throw UsageError("--vcd FILE and --trace PINS go together");
+}
+
+} // namespace
+
+RunnerOptions parse_options(const std::vector<std::string> &args) {
+    RunnerOptions o;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        auto value = [&]() -> const std::string & {
+            if (i + 1 >= args.size())
+                throw UsageError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--help" || a == "-h")
+            o.help = true;
+        else if (a == "--cycles")
+            o.cycles = parse_count(a, value());
+        else if (a == "--seconds")
+            o.seconds = parse_positive(a, value());
+        else if (a == "--fosc")
+            o.fosc_hz = parse_positive(a, value());
+        else if (a == "--vcd")
+            o.vcd_path = value();
+        else if (a == "--trace")
+            o.trace_pins = split_commas(value());
+        else if (a == "--json")
+            o.json = true;
+        else if (a == "--no-spin-ff")
+            o.spin_fast_forward = false;
+        else if (a.size() > 1 && a[0] == '-')
+            throw UsageError("unknown option '" + a + "' (see --help)");
+        else
+            o.firmware.push_back(a);
+    }
+    check(o);
+    return o;
+}
+
+const char *usage_text() {
+    return R"(usage: pic18sim FIRMWARE.so [FIRMWARE2.so ...] (--cycles N | --seconds S) [options]
+
+Runs one simulated PIC18F258 per firmware file (built with pic18-cc), all on
+one timeline, and prints a summary: simulated and wall time, simulated cycles
+per second, per-ISR statistics and lost interrupts.
+
+  --cycles N       run N instruction cycles (Tcy) of every MCU (1e9 accepted)
+  --seconds S      run S seconds of simulated time
+  --fosc HZ        oscillator frequency after the PLL (default 40000000:
+                   10 MHz crystal, HS-PLL; Tcy = 4/Fosc)
+  --vcd FILE       write the traced pins' waveforms to FILE (VCD, 1 Tcy units;
+                   signals named mcuN_PIN); needs --trace
+  --trace PINS     pins to record on every MCU, e.g. RC0,RC1 (RA0-RA5,
+                   RB0-RB7, RC0-RC7)
+  --json           print the summary as one JSON object (keys: docs/runner.md)
+  --no-spin-ff     do not fast-forward side-effect-free spin loops (slower;
+                   results are identical)
+  -h, --help       this text
+
+Exit status: 0 on success, 1 on a firmware fault or a bad firmware file,
+2 on a usage error.
+)";
+}
+
+} // namespace pic18

@@ -1,0 +1,33 @@
+// Command line of the pic18sim runner.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pic18 {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct RunnerOptions {
+    std::vector<std::string> firmware;
+    std::optional<uint64_t> cycles;
+    std::optional<double> seconds;
+    double fosc_hz = 40e6;
+    std::string vcd_path;
+    std::vector<std::string> trace_pins;
+    bool json = false;
+    bool spin_fast_forward = true;
+    bool help = false;
+};
+
+// Throws UsageError with a one-line reason.
+RunnerOptions parse_options(const std::vector<std::string> &args);
+const char *usage_text();
+
+} // namespace pic18

@@ -1,0 +1,136 @@
+#include "summary.h"
+
+#include <cstdio>
+#include <string>
+
+namespace pic18 {
+
+namespace {
+
+std::string fmt(const char *f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string hex3(uint16_t a) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "0x%03X", a);
+    return buf;
+}
+
+double sim_seconds(System &sys, const RunFigures &run) {
+    return static_cast<double>(run.cycles) * static_cast<double>(sys.mcus().front()->tcy_ps()) * 1e-12;
+}
+
+double mean(const IsrStats &s) { return s.count ? static_cast<double>(s.total_cycles) / s.count : 0.0; }
+
+// JSON strings here are file paths and fixed names: escape what JSON requires.
+std::string quoted(const std::string &s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\')
+            out += '\\', out += c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+            out += fmt("\\u%04x", static_cast<unsigned char>(c));
+        else
+            out += c;
+    }
+    return out + "\"";
+}
+
+void text_isrs(std::ostream &out, Mcu &m) {
+    out << "  ISR    count      min Tcy  max Tcy  mean Tcy  worst latency Tcy\n";
+    for (Vector v : {Vector::High, Vector::Low}) {
+        const IsrStats &s = m.irq().stats(v);
+        char line[160];
+        if (s.count)
+            std::snprintf(line, sizeof line, "  %-5s  %-9llu  %-7llu  %-7llu  %-8.1f  %llu\n",
+                          v == Vector::High ? "high" : "low", (unsigned long long)s.count,
+                          (unsigned long long)s.min_cycles, (unsigned long long)s.max_cycles, mean(s),
+                          (unsigned long long)s.worst_latency);
+        else
+            std::snprintf(line, sizeof line, "  %-5s  0\n", v == Vector::High ? "high" : "low");
+        out << line;
+    }
+}
+
+void text_lost(std::ostream &out, Mcu &m) {
+    std::string lost;
+    for (std::size_t i = 0; i < kIrqCount; ++i)
+        if (uint64_t n = m.irq().lost(static_cast<Irq>(i)))
+            lost += std::string(" ") + InterruptController::name(static_cast<Irq>(i)) + " " + std::to_string(n);
+    out << "  lost interrupts:" << (lost.empty() ? " none" : lost) << "\n";
+}
+
+void text_mcu(std::ostream &out, Mcu &m, const RunFigures &run) {
+    out << m.name() << "  firmware " << m.firmware()->image().path() << " (cost profile "
+        << m.firmware()->info().profile << ")\n";
+    text_isrs(out, m);
+    text_lost(out, m);
+    out << "  spin fast-forward skipped " << m.spin_skipped_cycles() << " cycles ("
+        << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(run.cycles))
+        << "% of the run)\n";
+    if (m.main_returned())
+        out << "  main() returned at cycle " << m.main_returned_at() << "; the MCU idled from there\n";
+    for (const auto &[addr, n] : m.bus().unimplemented_accesses())
+        out << "  warning: " << n << " access(es) to SFR " << hex3(addr) << ", which no model implements\n";
+}
+
+} // namespace
+
+void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
+    auto &mcus = sys.mcus();
+    double sim_s = sim_seconds(sys, run);
+    double total_cycles = static_cast<double>(run.cycles) * static_cast<double>(mcus.size());
+    out << "pic18sim: " << mcus.size() << " MCU" << (mcus.size() > 1 ? "s" : "") << " at "
+        << fmt("%g", mcus.front()->config().fosc_hz / 1e6) << " MHz (Tcy "
+        << fmt("%g", static_cast<double>(mcus.front()->tcy_ps()) / 1000.0) << " ns)\n";
+    out << "simulated " << run.cycles << " cycles = " << fmt("%.6f", sim_s) << " s per MCU\n";
+    out << "wall time " << fmt("%.3f", run.wall_seconds) << " s: "
+        << fmt("%.1f", total_cycles / run.wall_seconds / 1e6) << " M simulated cycles/s, real-time factor "
+        << fmt("%.2f", sim_s / run.wall_seconds) << "\n";
+    for (auto &m : mcus)
+        text_mcu(out, *m, run);
+}
+
+void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
+    auto &mcus = sys.mcus();
+    double sim_s = sim_seconds(sys, run);
+    out << "{\"fosc_hz\":" << fmt("%.0f", mcus.front()->config().fosc_hz) << ",\"cycles\":" << run.cycles
+        << ",\"simulated_seconds\":" << fmt("%.9f", sim_s) << ",\"wall_seconds\":" << fmt("%.6f", run.wall_seconds)
+        << ",\"cycles_per_second\":"
+        << fmt("%.0f", static_cast<double>(run.cycles) * mcus.size() / run.wall_seconds)
+        << ",\"real_time_factor\":" << fmt("%.4f", sim_s / run.wall_seconds) << ",\"mcus\":[";
+    for (std::size_t i = 0; i < mcus.size(); ++i) {
+        Mcu &m = *mcus[i];
+        out << (i ? "," : "") << "{\"name\":" << quoted(m.name()) << ",\"firmware\":"
+            << quoted(m.firmware()->image().path()) << ",\"profile\":" << quoted(m.firmware()->info().profile)
+            << ",\"isr\":{";
+        for (Vector v : {Vector::High, Vector::Low}) {
+            const IsrStats &s = m.irq().stats(v);
+            out << (v == Vector::Low ? "," : "") << (v == Vector::High ? "\"high\"" : "\"low\"")
+                << ":{\"count\":" << s.count << ",\"min_cycles\":" << (s.count ? s.min_cycles : 0)
+                << ",\"max_cycles\":" << s.max_cycles << ",\"mean_cycles\":" << fmt("%.3f", mean(s))
+                << ",\"worst_latency_cycles\":" << s.worst_latency << "}";
+        }
+        out << "},\"lost_interrupts\":{";
+        bool first = true;
+        for (std::size_t k = 0; k < kIrqCount; ++k)
+            if (uint64_t n = m.irq().lost(static_cast<Irq>(k))) {
+                out << (first ? "" : ",") << quoted(InterruptController::name(static_cast<Irq>(k))) << ":" << n;
+                first = false;
+            }
+        out << "},\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
+            << (m.main_returned() ? std::to_string(m.main_returned_at()) : "null") << ",\"unimplemented_sfr\":{";
+        first = true;
+        for (const auto &[addr, n] : m.bus().unimplemented_accesses()) {
+            out << (first ? "" : ",") << quoted(hex3(addr)) << ":" << n;
+            first = false;
+        }
+        out << "}}";
+    }
+    out << "]}\n";
+}
+
+} // namespace pic18

@@ -1,0 +1,96 @@
+#include "core.h"
+
+#include <algorithm>
+
+namespace pic18 {
+
+void Core::schedule(Event &e, uint64_t at) {
+    if (!e.armed())
+        armed_.push_back(&e);
+    e.when_ = at;
+    e.order_ = next_order_++;
+    update_horizon();
+}
+
+void Core::cancel(Event &e) {
+    if (!e.armed())
+        return;
+    e.when_ = kNever;
+    armed_.erase(std::find(armed_.begin(), armed_.end(), &e));
+    update_horizon();
+}
+
+void Core::request_attention(uint64_t at) {
+    attention_ = std::min(attention_, at);
+    update_horizon();
+}
+
+void Core::set_window_end(uint64_t cycle) {
+    window_end_ = cycle;
+    update_horizon();
+}
+
+void Core::update_horizon() {
+    uint64_t h = std::min(attention_, window_end_);
+    for (const Event *e : armed_)
+        h = std::min(h, e->when_);
+    clock_->horizon = h;
+}
+
+// The segment the firmware just charged ends at cycles; the due point lies
+// inside it.  Time goes back to the due point, what is due happens (an ISR
+// runs there, at its exact cycle), then the rest of the segment is charged.
+void Core::sync() {
+    while (clock_->cycles >= clock_->horizon) {
+        uint64_t due = clock_->horizon;
+        uint64_t deferred = clock_->cycles - due;
+        clock_->cycles = due;
+        step();
+        clock_->cycles += deferred;
+    }
+}
+
+void Core::step() {
+    fire_due();
+    if (attention_ <= clock_->cycles)
+        attention_ = kNever;
+    if (clock_->cycles >= window_end_ && yield_fn_) {
+        update_horizon();
+        yield_fn_(yield_ctx_);
+    }
+    update_horizon();
+    if (irq_)
+        irq_->poll();
+}
+
+// Events due by now fire in time order, ties in arming order; a handler may
+// re-arm its own or other events.
+void Core::fire_due() {
+    for (;;) {
+        Event *first = nullptr;
+        for (Event *e : armed_)
+            if (e->when_ <= clock_->cycles &&
+                (!first || e->when_ < first->when_ || (e->when_ == first->when_ && e->order_ < first->order_)))
+                first = e;
+        if (!first)
+            return;
+        uint64_t when = first->when_;
+        cancel(*first);
+        first->handler_(first->owner_, when);
+    }
+}
+
+void Core::idle_until(uint64_t cycle) {
+    while (clock_->horizon <= cycle) {
+        clock_->cycles = std::max(clock_->cycles, clock_->horizon);
+        step();
+    }
+    clock_->cycles = std::max(clock_->cycles, cycle);
+}
+
+void Core::skip_iterations(uint32_t iter_cost) {
+    uint64_t room = clock_->horizon - clock_->cycles - 1;
+    clock_->cycles += room / iter_cost * iter_cost;
+}
+
+} // namespace pic18

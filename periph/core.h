@@ -1,0 +1,89 @@
+// The core of one MCU: its cycle counter, its event queue and the horizon at
+// which running firmware must hand control back.  It knows nothing of timers,
+// ports or CAN: peripherals schedule Events, and an InterruptHook is asked at
+// every sync point whether to vector.
+#pragma once
+
+#include "pic18_abi.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace pic18 {
+
+inline constexpr uint64_t kNever = std::numeric_limits<uint64_t>::max();
+
+class Core;
+
+// A happening a peripheral schedules at a cycle: an overflow, the end of a
+// conversion.  Owned by the peripheral; at most one pending time per Event.
+class Event {
+public:
+    using Handler = void (*)(void *owner, uint64_t when);
+    Event(void *owner, Handler handler) : owner_(owner), handler_(handler) {}
+    bool armed() const { return when_ != kNever; }
+    uint64_t when() const { return when_; }
+
+private:
+    friend class Core;
+    void *owner_;
+    Handler handler_;
+    uint64_t when_ = kNever;
+    uint64_t order_ = 0; // arming order: ties at one cycle fire in this order
+};
+
+// Consulted at each sync point; the MCU's interrupt controller implements it.
+class InterruptHook {
+public:
+    virtual ~InterruptHook() = default;
+    // Vector to an ISR now if one is due; returns true if an ISR ran.
+    virtual bool poll() = 0;
+};
+
+class Core {
+public:
+    explicit Core(pic18_clock *clock) : clock_(clock) {}
+
+    uint64_t now() const { return clock_->cycles; }
+    uint64_t horizon() const { return clock_->horizon; }
+    // Only for the scheduler and for tests without firmware.
+    void set_now(uint64_t cycle) { clock_->cycles = cycle; }
+
+    void schedule(Event &e, uint64_t at);
+    void cancel(Event &e);
+    // Ask for a sync point at `at` (e.g. an interrupt became due).
+    void request_attention(uint64_t at);
+    void set_interrupt_hook(InterruptHook *hook) { irq_ = hook; }
+
+    // The firmware crossed the horizon: fire what is due, take interrupts,
+    // yield at the window end.  Re-entrant (ISRs run nested inside it).
+    void sync();
+    // Advance to `cycle` with no firmware running (used when main returned
+    // and by tests): every event on the way fires at its cycle.
+    void idle_until(uint64_t cycle);
+    // Skip whole iterations of a side-effect-free loop up to the next due
+    // point.  The caller guarantees now() < horizon.
+    void skip_iterations(uint32_t iter_cost);
+
+    void set_window_end(uint64_t cycle);
+    uint64_t window_end() const { return window_end_; }
+    // Called when the window end is reached; the scheduler's fiber switch.
+    void set_window_yield(void (*fn)(void *), void *ctx) { yield_fn_ = fn, yield_ctx_ = ctx; }
+
+private:
+    void step();
+    void fire_due();
+    void update_horizon();
+
+    pic18_clock *clock_;
+    std::vector<Event *> armed_;
+    uint64_t next_order_ = 0;
+    uint64_t attention_ = kNever;
+    uint64_t window_end_ = kNever;
+    InterruptHook *irq_ = nullptr;
+    void (*yield_fn_)(void *) = nullptr;
+    void *yield_ctx_ = nullptr;
+};
+
+} // namespace pic18

@@ -1,0 +1,181 @@
+#include "interrupts.h"
+
+#include "pic18/sfr_map.h"
+
+namespace pic18 {
+
+namespace b = pic18::bits;
+
+struct InterruptController::Source {
+    const char *name;
+    uint16_t flag_reg;
+    uint8_t flag_bit;
+    uint16_t enable_reg;
+    uint8_t enable_bit;
+    uint16_t priority_reg; // 0: always high priority (INT0)
+    uint8_t priority_bit;
+    bool peripheral;       // gated by PEIE in compatibility mode
+};
+
+// In the order of enum Irq.  Datasheet section "Interrupts", registers 8-1..8-13.
+const std::array<InterruptController::Source, kIrqCount> InterruptController::kSources = {{
+    {"INT0", sfr::INTCON, b::INTCON::INT0IF, sfr::INTCON, b::INTCON::INT0IE, 0, 0, false},
+    {"TMR0", sfr::INTCON, b::INTCON::TMR0IF, sfr::INTCON, b::INTCON::TMR0IE, sfr::INTCON2, b::INTCON2::TMR0IP, false},
+    {"RB", sfr::INTCON, b::INTCON::RBIF, sfr::INTCON, b::INTCON::RBIE, sfr::INTCON2, b::INTCON2::RBIP, false},
+    {"INT1", sfr::INTCON3, b::INTCON3::INT1IF, sfr::INTCON3, b::INTCON3::INT1IE, sfr::INTCON3, b::INTCON3::INT1IP, false},
+    {"INT2", sfr::INTCON3, b::INTCON3::INT2IF, sfr::INTCON3, b::INTCON3::INT2IE, sfr::INTCON3, b::INTCON3::INT2IP, false},
+    {"TMR1", sfr::PIR1, b::PIR1::TMR1IF, sfr::PIE1, b::PIE1::TMR1IE, sfr::IPR1, b::IPR1::TMR1IP, true},
+    {"TMR2", sfr::PIR1, b::PIR1::TMR2IF, sfr::PIE1, b::PIE1::TMR2IE, sfr::IPR1, b::IPR1::TMR2IP, true},
+    {"CCP1", sfr::PIR1, b::PIR1::CCP1IF, sfr::PIE1, b::PIE1::CCP1IE, sfr::IPR1, b::IPR1::CCP1IP, true},
+    {"SSP", sfr::PIR1, b::PIR1::SSPIF, sfr::PIE1, b::PIE1::SSPIE, sfr::IPR1, b::IPR1::SSPIP, true},
+    {"TX", sfr::PIR1, b::PIR1::TXIF, sfr::PIE1, b::PIE1::TXIE, sfr::IPR1, b::IPR1::TXIP, true},
+    {"RC", sfr::PIR1, b::PIR1::RCIF, sfr::PIE1, b::PIE1::RCIE, sfr::IPR1, b::IPR1::RCIP, true},
+    {"AD", sfr::PIR1, b::PIR1::ADIF, sfr::PIE1, b::PIE1::ADIE, sfr::IPR1, b::IPR1::ADIP, true},
+    {"TMR3", sfr::PIR2, b::PIR2::TMR3IF, sfr::PIE2, b::PIE2::TMR3IE, sfr::IPR2, b::IPR2::TMR3IP, true},
+    {"LVD", sfr::PIR2, b::PIR2::LVDIF, sfr::PIE2, b::PIE2::LVDIE, sfr::IPR2, b::IPR2::LVDIP, true},
+    {"BCL", sfr::PIR2, b::PIR2::BCLIF, sfr::PIE2, b::PIE2::BCLIE, sfr::IPR2, b::IPR2::BCLIP, true},
+    {"EE", sfr::PIR2, b::PIR2::EEIF, sfr::PIE2, b::PIE2::EEIE, sfr::IPR2, b::IPR2::EEIP, true},
+    {"RXB0", sfr::PIR3, b::PIR3::RXB0IF, sfr::PIE3, b::PIE3::RXB0IE, sfr::IPR3, b::IPR3::RXB0IP, true},
+    {"RXB1", sfr::PIR3, b::PIR3::RXB1IF, sfr::PIE3, b::PIE3::RXB1IE, sfr::IPR3, b::IPR3::RXB1IP, true},
+    {"TXB0", sfr::PIR3, b::PIR3::TXB0IF, sfr::PIE3, b::PIE3::TXB0IE, sfr::IPR3, b::IPR3::TXB0IP, true},
+    {"TXB1", sfr::PIR3, b::PIR3::TXB1IF, sfr::PIE3, b::PIE3::TXB1IE, sfr::IPR3, b::IPR3::TXB1IP, true},
+    {"TXB2", sfr::PIR3, b::PIR3::TXB2IF, sfr::PIE3, b::PIE3::TXB2IE, sfr::IPR3, b::IPR3::TXB2IP, true},
+    {"ERR", sfr::PIR3, b::PIR3::ERRIF, sfr::PIE3, b::PIE3::ERRIE, sfr::IPR3, b::IPR3::ERRIP, true},
+    {"WAK", sfr::PIR3, b::PIR3::WAKIF, sfr::PIE3, b::PIE3::WAKIE, sfr::IPR3, b::IPR3::WAKIP, true},
+    {"IRX", sfr::PIR3, b::PIR3::IRXIF, sfr::PIE3, b::PIE3::IRXIE, sfr::IPR3, b::IPR3::IRXIP, true},
+}};
+
+InterruptController::InterruptController(Core &core, SfrBus &bus) : core_(core), bus_(bus) {
+    constexpr SfrWriteFn w = wr<&InterruptController::write_control>;
+    // Reset values: INTCON2 0xFF, IPR 0xFF (all high priority), RCON 0x1C
+    // (POR: RI, TO, PD set; POR, BOR cleared), the rest 0.
+    bus_.define(this, {
+        {sfr::INTCON, 0x00, 0xFF, nullptr, w},
+        {sfr::INTCON2, 0xFF, 0xF5, nullptr, w},
+        {sfr::INTCON3, 0xC0, 0xDB, nullptr, w},
+        {sfr::PIR1, 0x00, 0xCF, nullptr, w}, // RCIF, TXIF are read-only status
+        {sfr::PIE1, 0x00, 0xFF, nullptr, w},
+        {sfr::IPR1, 0xFF, 0xFF, nullptr, w},
+        {sfr::PIR2, 0x00, 0x1E, nullptr, w},
+        {sfr::PIE2, 0x00, 0x1E, nullptr, w},
+        {sfr::IPR2, 0x1E, 0x1E, nullptr, w},
+        {sfr::PIR3, 0x00, 0xFF, nullptr, w},
+        {sfr::PIE3, 0x00, 0xFF, nullptr, w},
+        {sfr::IPR3, 0xFF, 0xFF, nullptr, w},
+        {sfr::RCON, 0x1C, 0x93, nullptr, w},
+    });
+    core_.set_interrupt_hook(this);
+}
+
+const char *InterruptController::name(Irq source) { return kSources[static_cast<std::size_t>(source)].name; }
+
+bool InterruptController::flag(Irq source) const {
+    const Source &s = kSources[static_cast<std::size_t>(source)];
+    return bus_.bit(s.flag_reg, s.flag_bit);
+}
+
+void InterruptController::raise(Irq source) {
+    const Source &s = kSources[static_cast<std::size_t>(source)];
+    ++raised_[static_cast<std::size_t>(source)];
+    if (bus_.bit(s.flag_reg, s.flag_bit))
+        ++lost_[static_cast<std::size_t>(source)];
+    bus_.set_bit(s.flag_reg, s.flag_bit, true);
+    evaluate();
+}
+
+void InterruptController::clear(Irq source) {
+    const Source &s = kSources[static_cast<std::size_t>(source)];
+    bus_.set_bit(s.flag_reg, s.flag_bit, false);
+}
+
+void InterruptController::write_control(uint16_t, uint8_t, uint8_t) { evaluate(); }
+
+bool InterruptController::high_priority(const Source &s) const {
+    return !bus_.bit(sfr::RCON, b::RCON::IPEN) || s.priority_reg == 0 || bus_.bit(s.priority_reg, s.priority_bit);
+}
+
+bool InterruptController::enabled_pending(const Source &s) const {
+    return bus_.bit(s.flag_reg, s.flag_bit) && bus_.bit(s.enable_reg, s.enable_bit);
+}
+
+bool InterruptController::wanted(Vector v) const {
+    bool ipen = bus_.bit(sfr::RCON, b::RCON::IPEN);
+    bool gieh = bus_.bit(sfr::INTCON, b::INTCON::GIEH);
+    bool giel = bus_.bit(sfr::INTCON, b::INTCON::GIEL);
+    if (!gieh || (!ipen && v == Vector::Low))
+        return false;
+    for (const Source &s : kSources) {
+        if (!enabled_pending(s))
+            continue;
+        if (!ipen) {
+            if (!s.peripheral || giel) // GIEL is PEIE in compatibility mode
+                return true;
+        } else if (high_priority(s) == (v == Vector::High) && (v == Vector::High || giel)) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Called whenever a flag, an enable or a priority may have changed.  A
+// vector's request dates from the first cycle one of its sources had flag and
+// enable set, so time spent with GIE off, or in another ISR, counts as latency.
+void InterruptController::evaluate() {
+    for (Vector v : {Vector::High, Vector::Low}) {
+        auto &since = requested_at_[static_cast<int>(v)];
+        if (!requested(v))
+            since = kNever;
+        else if (since == kNever)
+            since = core_.now();
+        if (wanted(v))
+            core_.request_attention(core_.now());
+    }
+}
+
+bool InterruptController::requested(Vector v) const {
+    bool ipen = bus_.bit(sfr::RCON, b::RCON::IPEN);
+    for (const Source &s : kSources)
+        if (enabled_pending(s) && (!ipen ? v == Vector::High : high_priority(s) == (v == Vector::High)))
+            return true;
+    return false;
+}
+
+bool InterruptController::poll() {
+    for (Vector v : {Vector::High, Vector::Low}) {
+        if (wanted(v)) {
+            service(v);
+            return true;
+        }
+    }
+    return false;
+}
+
+// Vectoring clears GIEH (GIE) or GIEL, the ISR runs nested on the interrupted
+// code's stack, and RETFIE sets the bit again.
+void InterruptController::service(Vector v) {
+    int i = static_cast<int>(v);
+    unsigned gie_bit = (v == Vector::High) ? b::INTCON::GIEH : b::INTCON::GIEL;
+    if (!isr_[i]) {
+        fault_ = std::string("interrupt taken on the ") + (v == Vector::High ? "high" : "low") +
+                 "-priority vector, but the firmware has no such ISR";
+        bus_.set_bit(sfr::INTCON, gie_bit, false);
+        return;
+    }
+    bus_.set_bit(sfr::INTCON, gie_bit, false);
+    uint64_t requested = requested_at_[i];
+    requested_at_[i] = kNever;
+    core_.set_now(core_.now() + kLatency);
+    uint64_t entry = core_.now();
+    isr_[i]();
+    uint64_t took = core_.now() - entry;
+    IsrStats &st = stats_[i];
+    ++st.count;
+    st.total_cycles += took;
+    st.min_cycles = std::min(st.min_cycles, took);
+    st.max_cycles = std::max(st.max_cycles, took);
+    st.worst_latency = std::max(st.worst_latency, entry - std::min(requested, entry - kLatency));
+    bus_.set_bit(sfr::INTCON, gie_bit, true);
+    evaluate();
+}
+
+} // namespace pic18

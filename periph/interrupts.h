@@ -1,0 +1,83 @@
+// The PIC18 interrupt controller: INTCON/INTCON2/INTCON3, PIR/PIE/IPR 1-3 and
+// RCON.IPEN.  Compatibility mode (IPEN=0): one vector, GIE and PEIE.
+// Priority mode (IPEN=1): GIEH/GIEL, IPR bits choose the vector, a high ISR
+// preempts a low one and not the reverse.  Peripherals raise their flag
+// through raise(); a flag raised while still set is a lost interrupt.
+#pragma once
+
+#include "core.h"
+#include "sfr_bus.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace pic18 {
+
+enum class Irq : uint8_t {
+    INT0, TMR0, RB, INT1, INT2,
+    TMR1, TMR2, CCP1, SSP, TX, RC, AD,
+    TMR3, LVD, BCL, EE,
+    RXB0, RXB1, TXB0, TXB1, TXB2, ERR, WAK, IRX,
+    Count
+};
+inline constexpr std::size_t kIrqCount = static_cast<std::size_t>(Irq::Count);
+
+enum class Vector : uint8_t { High, Low };
+
+struct IsrStats {
+    uint64_t count = 0;
+    uint64_t total_cycles = 0;
+    uint64_t min_cycles = kNever;
+    uint64_t max_cycles = 0;
+    uint64_t worst_latency = 0; // from the request to the first vector instruction
+};
+
+class InterruptController : public InterruptHook {
+public:
+    // The Tcy from an interrupt request to the first instruction at the vector
+    // (docs/decisions.md).
+    static constexpr uint64_t kLatency = 3;
+    using Isr = void (*)();
+
+    InterruptController(Core &core, SfrBus &bus);
+
+    void set_isr(Vector v, Isr isr) { isr_[static_cast<int>(v)] = isr; }
+    // A peripheral sets its flag.
+    void raise(Irq source);
+    // A peripheral whose flag is a status (TXIF, RCIF) clears it.
+    void clear(Irq source);
+    bool flag(Irq source) const;
+
+    bool poll() override;
+
+    const IsrStats &stats(Vector v) const { return stats_[static_cast<int>(v)]; }
+    uint64_t lost(Irq source) const { return lost_[static_cast<std::size_t>(source)]; }
+    uint64_t raised(Irq source) const { return raised_[static_cast<std::size_t>(source)]; }
+    static const char *name(Irq source);
+    // The reason the run must stop (an interrupt with no ISR), or empty.
+    const std::string &fault() const { return fault_; }
+
+private:
+    struct Source;
+    static const std::array<Source, kIrqCount> kSources;
+
+    void write_control(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    bool wanted(Vector v) const;
+    bool requested(Vector v) const;
+    bool enabled_pending(const Source &s) const;
+    bool high_priority(const Source &s) const;
+    void evaluate();
+    void service(Vector v);
+
+    Core &core_;
+    SfrBus &bus_;
+    std::array<Isr, 2> isr_{};
+    std::array<IsrStats, 2> stats_{};
+    std::array<uint64_t, 2> requested_at_{kNever, kNever};
+    std::array<uint64_t, kIrqCount> lost_{};
+    std::array<uint64_t, kIrqCount> raised_{};
+    std::string fault_;
+};
+
+} // namespace pic18

@@ -1,0 +1,101 @@
+#include "mcu.h"
+
+#include <cmath>
+
+namespace pic18 {
+
+namespace {
+
+pic18_clock *clock_of(FirmwareInstance *fw, pic18_clock *own) { return fw ? fw->clock() : own; }
+
+uint64_t tcy_ps_for(double fosc_hz) {
+    if (!(fosc_hz > 0) || fosc_hz > 64e6)
+        throw SimError("oscillator frequency must be above 0 and at most 64 MHz");
+    return static_cast<uint64_t>(std::llround(4e12 / fosc_hz));
+}
+
+std::unique_ptr<FirmwareInstance> instance_of(const std::shared_ptr<const FirmwareImage> &image) {
+    return image ? std::make_unique<FirmwareInstance>(image) : nullptr;
+}
+
+} // namespace
+
+Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
+    : config_(std::move(config)), tcy_ps_(tcy_ps_for(config_.fosc_hz)), firmware_(instance_of(firmware)),
+      core_(clock_of(firmware_.get(), &own_clock_)), irq_(core_, bus_), ports_(core_, bus_),
+      timer0_(core_, bus_, irq_, ports_.pin("RA4")) {
+    if (!firmware_)
+        return;
+    *firmware_->clock() = pic18_clock{0, 0};
+    rt_ = pic18_rt{PIC18_ABI_VERSION, this, &rt_read, &rt_write, &rt_sync, &rt_spin, &rt_fault};
+    firmware_->install(&rt_);
+    irq_.set_isr(Vector::High, firmware_->isr_high());
+    irq_.set_isr(Vector::Low, firmware_->isr_low());
+    fiber_ = std::make_unique<Fiber>([this] { fiber_body(); });
+    core_.set_window_yield([](void *self) { static_cast<Mcu *>(self)->fiber_->yield(); }, this);
+}
+
+Mcu::~Mcu() = default;
+
+uint8_t Mcu::rt_read(void *ctx, uint16_t addr) { return static_cast<Mcu *>(ctx)->bus_.read(addr); }
+
+void Mcu::rt_write(void *ctx, uint16_t addr, uint8_t value) { static_cast<Mcu *>(ctx)->bus_.write(addr, value); }
+
+void Mcu::rt_sync(void *ctx) { static_cast<Mcu *>(ctx)->core_.sync(); }
+
+// Whole iterations are skipped only if every SFR the loop reads keeps its
+// value until the next event; then skipping is exact.
+void Mcu::rt_spin(void *ctx, const pic18_spin_loop *loop) {
+    auto *m = static_cast<Mcu *>(ctx);
+    if (!m->config_.spin_fast_forward || loop->iter_cost == 0)
+        return;
+    for (uint32_t i = 0; i < loop->n_sfr_reads; ++i)
+        if (!m->bus_.stable(loop->sfr_reads[i]))
+            return;
+    uint64_t before = m->core_.now();
+    m->core_.skip_iterations(loop->iter_cost);
+    m->spin_skipped_ += m->core_.now() - before;
+}
+
+void Mcu::rt_fault(void *ctx, const char *message) {
+    auto *m = static_cast<Mcu *>(ctx);
+    m->fault_ = message;
+    for (;;)
+        m->fiber_->yield();
+}
+
+// main runs first; if it returns, the MCU idles with its peripherals and
+// interrupts still running (docs/decisions.md).
+void Mcu::fiber_body() {
+    firmware_->main()();
+    main_returned_ = true;
+    main_returned_at_ = core_.now();
+    pic18_clock *clock = firmware_->clock();
+    for (;;) {
+        clock->cycles = std::max(clock->cycles, clock->horizon);
+        core_.sync();
+    }
+}
+
+void Mcu::run_until(uint64_t cycle) {
+    check_fault();
+    if (!firmware_) {
+        core_.idle_until(cycle);
+        check_fault();
+        return;
+    }
+    if (core_.now() >= cycle)
+        return;
+    core_.set_window_end(cycle);
+    fiber_->resume();
+    check_fault();
+}
+
+void Mcu::check_fault() {
+    if (fault_.empty() && !irq_.fault().empty())
+        fault_ = irq_.fault();
+    if (!fault_.empty())
+        throw SimError(config_.name + ": firmware fault at cycle " + std::to_string(core_.now()) + ": " + fault_);
+}
+
+} // namespace pic18

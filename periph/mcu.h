@@ -1,0 +1,82 @@
+// One PIC18F258: its core, SFR bus, interrupt controller, ports, Timer0, and
+// the firmware instance running on its own fiber.
+#pragma once
+
+#include "core.h"
+#include "fiber.h"
+#include "firmware.h"
+#include "interrupts.h"
+#include "ports.h"
+#include "sfr_bus.h"
+#include "timer0.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace pic18 {
+
+class SimError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct McuConfig {
+    std::string name = "mcu0";
+    double fosc_hz = 40e6; // 10 MHz crystal, HS-PLL
+    bool spin_fast_forward = true;
+};
+
+class Mcu {
+public:
+    // Without firmware the MCU only runs its peripherals (register-level tests).
+    Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware = nullptr);
+    ~Mcu();
+
+    const McuConfig &config() const { return config_; }
+    const std::string &name() const { return config_.name; }
+    uint64_t tcy_ps() const { return tcy_ps_; }
+    uint64_t now() const { return core_.now(); }
+
+    // Run firmware and peripherals up to `cycle`.  Throws SimError when the
+    // firmware faulted (a bad pointer access, an interrupt with no ISR).
+    void run_until(uint64_t cycle);
+    bool main_returned() const { return main_returned_; }
+    uint64_t main_returned_at() const { return main_returned_at_; }
+    uint64_t spin_skipped_cycles() const { return spin_skipped_; }
+
+    Core &core() { return core_; }
+    SfrBus &bus() { return bus_; }
+    InterruptController &irq() { return irq_; }
+    Ports &ports() { return ports_; }
+    Pin &pin(const std::string &name) { return ports_.pin(name); }
+    Timer0 &timer0() { return timer0_; }
+    const FirmwareInstance *firmware() const { return firmware_.get(); }
+
+private:
+    static uint8_t rt_read(void *ctx, uint16_t addr);
+    static void rt_write(void *ctx, uint16_t addr, uint8_t value);
+    static void rt_sync(void *ctx);
+    static void rt_spin(void *ctx, const pic18_spin_loop *loop);
+    [[noreturn]] static void rt_fault(void *ctx, const char *message);
+    void fiber_body();
+    void check_fault();
+
+    McuConfig config_;
+    uint64_t tcy_ps_;
+    std::unique_ptr<FirmwareInstance> firmware_;
+    pic18_clock own_clock_{0, 0};
+    pic18_rt rt_{};
+    Core core_;
+    SfrBus bus_;
+    InterruptController irq_;
+    Ports ports_;
+    Timer0 timer0_;
+    std::unique_ptr<Fiber> fiber_;
+    std::string fault_;
+    bool main_returned_ = false;
+    uint64_t main_returned_at_ = 0;
+    uint64_t spin_skipped_ = 0;
+};
+
+} // namespace pic18

@@ -1,0 +1,34 @@
+// Several MCUs sharing one timeline.  They run in lock-step windows no longer
+// than the shortest latency between them; inside a window each MCU runs free
+// up to its own events.  The order of MCUs inside a window is fixed, so runs
+// are deterministic whatever the host does.
+#pragma once
+
+#include "mcu.h"
+
+#include <memory>
+#include <vector>
+
+namespace pic18 {
+
+class System {
+public:
+    // Default window: 1 ms at 40 MHz.  Nothing couples MCUs yet; links that
+    // do (CAN, USART) shorten it to their latency.
+    static constexpr uint64_t kDefaultWindow = 10000;
+
+    Mcu &add(McuConfig config, std::shared_ptr<const FirmwareImage> firmware);
+    std::vector<std::unique_ptr<Mcu>> &mcus() { return mcus_; }
+    void set_window(uint64_t cycles) { window_ = cycles; }
+    uint64_t now() const { return now_; }
+
+    // Run every MCU to `cycle` (all MCUs share one Fosc).
+    void run_until(uint64_t cycle);
+
+private:
+    std::vector<std::unique_ptr<Mcu>> mcus_;
+    uint64_t window_ = kDefaultWindow;
+    uint64_t now_ = 0;
+};
+
+} // namespace pic18

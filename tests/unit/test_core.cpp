@@ -1,0 +1,86 @@
+#include "core.h"
+#include "fiber.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using namespace pic18;
+
+namespace {
+
+struct Probe {
+    std::string name;
+    std::vector<std::string> *log;
+    static void fire(void *self, uint64_t when) {
+        auto *p = static_cast<Probe *>(self);
+        p->log->push_back(p->name + "@" + std::to_string(when));
+    }
+};
+
+} // namespace
+
+TEST(Core, EventsFireInTimeThenArmingOrder) {
+    pic18_clock clock{0, 0};
+    Core core(&clock);
+    std::vector<std::string> log;
+    Probe a{"a", &log}, b{"b", &log}, c{"c", &log};
+    Event ea(&a, &Probe::fire), eb(&b, &Probe::fire), ec(&c, &Probe::fire);
+    core.schedule(eb, 50);
+    core.schedule(ea, 50);
+    core.schedule(ec, 20);
+    EXPECT_EQ(clock.horizon, 20u);
+    core.idle_until(100);
+    EXPECT_EQ(log, (std::vector<std::string>{"c@20", "b@50", "a@50"}));
+    EXPECT_EQ(core.now(), 100u);
+}
+
+TEST(Core, SyncRunsDueEventAtItsCycleThenChargesTheRest) {
+    pic18_clock clock{0, 0};
+    Core core(&clock);
+    std::vector<uint64_t> seen;
+    struct Owner {
+        Core *core;
+        std::vector<uint64_t> *seen;
+    } owner{&core, &seen};
+    Event e(&owner, [](void *o, uint64_t) {
+        auto *w = static_cast<Owner *>(o);
+        w->seen->push_back(w->core->now());
+    });
+    core.schedule(e, 105);
+    clock.cycles = 100 + 9; // a segment of 9 Tcy from 100 crosses the event
+    core.sync();
+    EXPECT_EQ(seen, std::vector<uint64_t>{105});
+    EXPECT_EQ(clock.cycles, 109u);
+    EXPECT_EQ(clock.horizon, kNever);
+}
+
+TEST(Core, SkipIterationsStopsJustBeforeTheHorizon) {
+    pic18_clock clock{0, 0};
+    Core core(&clock);
+    core.set_window_end(1000);
+    clock.cycles = 3;
+    core.skip_iterations(7);
+    // The next iteration's charge (7) crosses 1000, as it would without skipping.
+    EXPECT_EQ(clock.cycles, 3u + 142 * 7);
+    EXPECT_LT(clock.cycles, 1000u);
+    EXPECT_GE(clock.cycles + 7, 1000u);
+}
+
+TEST(Fiber, ResumeAndYieldAlternate) {
+    std::vector<int> log;
+    Fiber *self = nullptr;
+    Fiber f([&] {
+        for (int i = 0;; ++i) {
+            log.push_back(i);
+            self->yield();
+        }
+    });
+    self = &f;
+    f.resume();
+    log.push_back(100);
+    f.resume();
+    f.resume();
+    EXPECT_EQ(log, (std::vector<int>{0, 100, 1, 2}));
+}

@@ -1,0 +1,131 @@
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+using namespace pic18;
+using namespace pic18::test;
+namespace b = pic18::bits;
+
+namespace {
+
+// Host functions stand in for firmware ISRs: they note when they ran, spend
+// cycles as a firmware ISR would, and reach sync points as instrumented code does.
+Mcu *g_mcu = nullptr;
+std::string g_log;
+bool g_raise_high_in_low = false;
+bool g_raise_low_in_high = false;
+
+void spend(uint64_t cycles) { g_mcu->core().set_now(g_mcu->now() + cycles); }
+void sync_point() {
+    if (g_mcu->now() >= g_mcu->core().horizon())
+        g_mcu->core().sync();
+}
+void note(const char *what) { g_log += std::string(what) + "@" + std::to_string(g_mcu->now()) + " "; }
+
+void high_isr() {
+    note("H");
+    g_mcu->bus().set_bit(sfr::INTCON, b::INTCON::TMR0IF, false);
+    spend(5);
+    if (g_raise_low_in_high)
+        g_mcu->irq().raise(Irq::TMR1);
+    spend(5);
+    sync_point();
+}
+
+void low_isr() {
+    note("L");
+    g_mcu->bus().set_bit(sfr::PIR1, b::PIR1::TMR1IF, false);
+    spend(2);
+    if (g_raise_high_in_low)
+        g_mcu->irq().raise(Irq::TMR0);
+    spend(3);
+    sync_point();
+    spend(5);
+    note("L-end");
+}
+
+struct Fixture : ::testing::Test {
+    Mcu m{bare_config()};
+    void SetUp() override {
+        g_mcu = &m;
+        g_log.clear();
+        g_raise_high_in_low = g_raise_low_in_high = false;
+        m.irq().set_isr(Vector::High, &high_isr);
+        m.irq().set_isr(Vector::Low, &low_isr);
+    }
+};
+
+} // namespace
+
+TEST_F(Fixture, CompatibilityModeNeedsGie) {
+    m.irq().raise(Irq::TMR0);
+    write_at(m, 10, sfr::INTCON, 0x24); // TMR0IE, TMR0IF, GIE off
+    m.run_until(100);
+    EXPECT_EQ(g_log, "");
+    write_at(m, 100, sfr::INTCON, 0xA4); // GIE
+    m.run_until(200);
+    EXPECT_EQ(g_log, "H@103 ");
+    EXPECT_EQ(m.irq().stats(Vector::High).count, 1u);
+    // The request dates from cycle 10 (flag and enable set); GIE off counts.
+    EXPECT_EQ(m.irq().stats(Vector::High).worst_latency, 93u);
+    EXPECT_TRUE(m.bus().bit(sfr::INTCON, b::INTCON::GIE)); // RETFIE set it again
+}
+
+TEST_F(Fixture, PeripheralSourcesNeedPeie) {
+    write_at(m, 10, sfr::PIE1, 1u << b::PIE1::TMR1IE);
+    write_at(m, 10, sfr::INTCON, 0x80);
+    m.irq().raise(Irq::TMR1);
+    m.run_until(50);
+    EXPECT_EQ(m.irq().stats(Vector::High).count, 0u);
+    write_at(m, 50, sfr::INTCON, 0xC0);
+    m.run_until(60);
+    EXPECT_EQ(m.irq().stats(Vector::High).count, 1u); // compatibility mode: one vector
+}
+
+struct Priority : Fixture {
+    void SetUp() override {
+        Fixture::SetUp();
+        write_at(m, 1, sfr::RCON, 1u << b::RCON::IPEN);
+        write_at(m, 1, sfr::IPR1, 0); // TMR1 low priority, TMR0 high (INTCON2 reset)
+        write_at(m, 1, sfr::PIE1, 1u << b::PIE1::TMR1IE);
+        write_at(m, 1, sfr::INTCON, 0xE0); // GIEH, GIEL, TMR0IE
+    }
+};
+
+TEST_F(Priority, HighPreemptsLow) {
+    g_raise_high_in_low = true;
+    m.run_until(100);
+    m.irq().raise(Irq::TMR1);
+    m.run_until(200);
+    // TMR0 is raised at 105 inside the low ISR; the high ISR starts 3 Tcy later
+    // and the low one resumes after it, charged for the time it was preempted.
+    EXPECT_EQ(g_log, "L@103 H@108 L-end@126 ");
+    EXPECT_EQ(m.irq().stats(Vector::Low).max_cycles, 23u);
+}
+
+TEST_F(Priority, LowWaitsForHigh) {
+    g_raise_low_in_high = true;
+    m.run_until(200);
+    m.irq().raise(Irq::TMR0);
+    m.run_until(300);
+    // TMR1 is raised at 208 inside the high ISR; the low ISR starts only after
+    // RETFIE (213) + 3.
+    EXPECT_EQ(g_log, "H@203 L@216 L-end@226 ");
+    EXPECT_EQ(m.irq().stats(Vector::Low).worst_latency, 8u);
+}
+
+TEST_F(Fixture, FlagSetAgainWhilePendingIsLost) {
+    m.irq().raise(Irq::TMR0);
+    m.irq().raise(Irq::TMR0);
+    EXPECT_EQ(m.irq().lost(Irq::TMR0), 1u);
+    EXPECT_EQ(m.irq().raised(Irq::TMR0), 2u);
+}
+
+TEST_F(Fixture, InterruptWithoutIsrIsAFault) {
+    m.irq().set_isr(Vector::High, nullptr);
+    write_at(m, 1, sfr::INTCON, 0xA0);
+    m.irq().raise(Irq::TMR0);
+    EXPECT_THROW(m.run_until(10), SimError);
+}
