@@ -280,7 +280,8 @@ def resolve_collisions(regs, wide, reserved, notes):
     members = {f.name for r in regs for f in r.fields()}
     for reg in regs:
         for alias in [n for n in reg.names[1:] if n in members]:
-            notes.append(f"register alias {alias} dropped: it is also a bit name")
+            with_bits = f" with {alias}bits" if reg.groups else ""
+            notes.append(f"register alias {alias} dropped{with_bits}: it is also a bit name")
             reg.names.remove(alias)
     for w in [w for w in wide if w.name in members]:
         notes.append(f"16-bit name {w.name} dropped: it is also a bit name")
@@ -307,7 +308,7 @@ def add_derived_fields(regs, macros, notes):
             if group:
                 reg.groups.append(group)
     if skipped:
-        notes.append(f"no multi-bit field where it would be a macro name: {', '.join(sorted(skipped))}")
+        notes.append(f"derived fields left out as they would be macro names: {', '.join(sorted(skipped))}")
 
 
 def multibit_fields(fields):
@@ -323,7 +324,7 @@ def multibit_fields(fields):
         width = 1
         while pos.get(f"{prefix}{width}") == f.lsb + width:
             width += 1
-        if width > 1 and f"{prefix}{width}" not in pos and prefix not in pos:
+        if width > 1 and f"{prefix}{width}" not in pos:
             out.append(Field(prefix, f.lsb, width))
     return out
 
