@@ -19,6 +19,7 @@ add_subdirectory(toolchain/gen)
 add_subdirectory(toolchain)
 # The MCU model: core, loader, peripherals, recorders.
 add_subdirectory(periph)
+add_subdirectory(firmware)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(bench)

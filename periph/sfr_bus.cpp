@@ -17,14 +17,19 @@ void SfrBus::define(void *owner, std::initializer_list<SfrSpec> specs) {
 
 uint8_t SfrBus::read(uint16_t addr) {
     Reg &r = regs_[(addr - kBase) & 0xFF];
-    if (!r.owner) {
+    uint8_t v = 0; // unimplemented locations read as 0
+    if (!r.owner)
         ++unimplemented_[addr];
-        return 0; // unimplemented locations read as 0
-    }
-    return r.read ? r.read(r.owner, addr) : r.value;
+    else
+        v = r.read ? r.read(r.owner, addr) : r.value;
+    if (tracer_)
+        tracer_({addr, v, false});
+    return v;
 }
 
 void SfrBus::write(uint16_t addr, uint8_t value) {
+    if (tracer_)
+        tracer_({addr, value, true});
     Reg &r = regs_[(addr - kBase) & 0xFF];
     if (!r.owner) {
         ++unimplemented_[addr];

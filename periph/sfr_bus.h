@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <string>
@@ -33,6 +34,13 @@ template <auto M> void wr(void *o, uint16_t a, uint8_t old_value, uint8_t new_va
     (static_cast<typename member_owner<decltype(M)>::type *>(o)->*M)(a, old_value, new_value);
 }
 
+// One firmware access, for tracing.
+struct SfrAccess {
+    uint16_t addr;
+    uint8_t value; // read: what the firmware got; write: what it wrote
+    bool write;
+};
+
 class SfrBus {
 public:
     static constexpr uint16_t kBase = 0xF00;
@@ -48,6 +56,9 @@ public:
     void set(uint16_t addr, uint8_t value) { regs_[addr - kBase].value = value; }
     void set_bit(uint16_t addr, unsigned bit, bool on);
     bool bit(uint16_t addr, unsigned bit) const { return (get(addr) >> bit) & 1; }
+
+    // Every firmware access, in order (tests and debugging; costs nothing when unset).
+    void set_tracer(std::function<void(const SfrAccess &)> tracer) { tracer_ = std::move(tracer); }
 
     bool stable(uint16_t addr) const;
     bool defined(uint16_t addr) const { return addr >= kBase && regs_[addr - kBase].owner; }
@@ -65,6 +76,7 @@ private:
     };
     std::array<Reg, 0x100> regs_{};
     std::map<uint16_t, uint64_t> unimplemented_;
+    std::function<void(const SfrAccess &)> tracer_;
 };
 
 } // namespace pic18

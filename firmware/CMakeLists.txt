@@ -1,0 +1,1 @@
+pic18_add_firmware(demo SOURCES demo/demo.c)

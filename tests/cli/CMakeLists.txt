@@ -1,0 +1,34 @@
+# End-to-end checks of the pic18sim runner.
+set(sim $<TARGET_FILE:pic18sim>)
+set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.py)
+set(fil ${PROJECT_BINARY_DIR}/tests/fil)
+
+add_library(cli_not_firmware SHARED not_firmware.c)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/aarch64.o
+  COMMAND clang-14 --target=aarch64-linux-gnu -c ${CMAKE_CURRENT_SOURCE_DIR}/not_firmware.c
+          -o ${CMAKE_CURRENT_BINARY_DIR}/aarch64.o
+  DEPENDS not_firmware.c)
+add_custom_target(cli_foreign_elf ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/aarch64.o)
+
+function(cli_test name)
+  add_test(NAME cli_${name} COMMAND ${check} ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli)
+endfunction()
+
+cli_test(help help ${sim})
+cli_test(unknown_option error 2 "unknown option '--frobnicate'" ${sim} ${fil}/fil_t0_toggle.so --cycles 10 --frobnicate)
+cli_test(no_duration error 2 "exactly one of --cycles N and --seconds S" ${sim} ${fil}/fil_t0_toggle.so)
+cli_test(bad_cycles error 2 "--cycles wants a whole number" ${sim} ${fil}/fil_t0_toggle.so --cycles 12x)
+cli_test(vcd_without_trace error 2 "--vcd FILE and --trace PINS go together" ${sim} ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd)
+cli_test(bad_pin error 1 "unknown pin 'RD0'" ${sim} ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd --trace RD0)
+cli_test(missing_file error 1 "nope.so: cannot open" ${sim} ${CMAKE_CURRENT_BINARY_DIR}/nope.so --cycles 10)
+cli_test(text_file error 1 "not an ELF shared object" ${sim} ${CMAKE_CURRENT_SOURCE_DIR}/not_firmware.c --cycles 10)
+cli_test(without_pass error 1 "not compiled with the pic18sim pass"
+         ${sim} $<TARGET_FILE:cli_not_firmware> --cycles 10)
+cli_test(foreign_arch error 1 "built for another architecture" ${sim} ${CMAKE_CURRENT_BINARY_DIR}/aarch64.o --cycles 10)
+cli_test(summary summary ${sim} ${fil}/fil_t0_toggle.so)
+cli_test(spin_ff_identical_toggle spin-ff ${sim} ${fil}/fil_t0_toggle.so)
+cli_test(spin_ff_identical_poll spin-ff ${sim} ${fil}/fil_t0_poll.so)
+cli_test(two_runs_identical deterministic ${sim} ${fil}/fil_priorities.so)
+set_tests_properties(cli_spin_ff_identical_toggle cli_spin_ff_identical_poll cli_two_runs_identical
+  PROPERTIES LABELS "cli;timing")

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""End-to-end checks of the pic18sim runner: exit codes, messages, and
+byte-identical outputs.  Usage: cli_check.py CHECK PIC18SIM [ARGS...]"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def run(cmd):
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def expect_error(sim, code, pattern, *args):
+    r = run([sim, *args])
+    if r.returncode != code:
+        fail(f"exit {r.returncode}, wanted {code}; stderr: {r.stderr!r}")
+    lines = r.stderr.strip().splitlines()
+    if len(lines) != 1 or not re.search(pattern, lines[0]):
+        fail(f"wanted one line matching {pattern!r}, got {r.stderr!r}")
+    print("ok:", lines[0])
+
+
+def vcd_of(sim, fw, extra, tmp, tag):
+    path = os.path.join(tmp, tag + ".vcd")
+    r = run([sim, fw, "--cycles", "300000", "--vcd", path, "--trace", "RC0,RC1", "--json", *extra])
+    if r.returncode != 0:
+        fail(f"run failed: {r.stderr}")
+    with open(path, "rb") as f:
+        return f.read(), json.loads(r.stdout)
+
+
+def strip_wall(summary):
+    for k in ("wall_seconds", "cycles_per_second", "real_time_factor"):
+        summary.pop(k)
+    for m in summary["mcus"]:
+        m.pop("spin_skipped_cycles")
+    return summary
+
+
+def same_with_and_without_ff(sim, fw):
+    with tempfile.TemporaryDirectory() as tmp:
+        a, ja = vcd_of(sim, fw, [], tmp, "ff")
+        b, jb = vcd_of(sim, fw, ["--no-spin-ff"], tmp, "noff")
+    if a != b:
+        fail("VCD differs with and without spin fast-forward")
+    if ja["mcus"][0]["spin_skipped_cycles"] == 0:
+        fail("fast-forward skipped nothing: the check would prove nothing")
+    if jb["mcus"][0]["spin_skipped_cycles"] != 0:
+        fail("--no-spin-ff still skipped cycles")
+    if strip_wall(ja) != strip_wall(jb):
+        fail("summaries differ with and without spin fast-forward")
+    print(f"ok: {len(a)} bytes of VCD identical; fast-forward skipped {ja['mcus'][0]['spin_skipped_cycles']} cycles")
+
+
+def two_runs_identical(sim, fw):
+    with tempfile.TemporaryDirectory() as tmp:
+        a, ja = vcd_of(sim, fw, [], tmp, "one")
+        b, jb = vcd_of(sim, fw, [], tmp, "two")
+    if a != b or strip_wall(ja) != strip_wall(jb):
+        fail("two runs gave different outputs")
+    if a.count(b"\n#") < 10:
+        fail("the trace has too few changes to compare")
+    print(f"ok: two runs identical ({len(a)} bytes of VCD)")
+
+
+def summary_readable(sim, fw):
+    r = run([sim, fw, "--seconds", "0.01"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    for needle in ("simulated 100000 cycles", "M simulated cycles/s", "high", "lost interrupts: none"):
+        if needle not in r.stdout:
+            fail(f"summary lacks {needle!r}:\n{r.stdout}")
+    print(r.stdout)
+
+
+def help_lists_options(sim):
+    r = run([sim, "--help"])
+    if r.returncode != 0 or r.stderr:
+        fail(f"--help: exit {r.returncode}, stderr {r.stderr!r}")
+    for opt in ("--cycles", "--seconds", "--fosc", "--vcd", "--trace", "--json", "--no-spin-ff", "--help"):
+        if opt not in r.stdout:
+            fail(f"--help does not mention {opt}")
+    print("ok: --help lists every option")
+
+
+def main():
+    check, sim, *args = sys.argv[1:]
+    if check == "error":
+        code, pattern, *rest = args
+        expect_error(sim, int(code), pattern, *rest)
+    elif check == "spin-ff":
+        same_with_and_without_ff(sim, args[0])
+    elif check == "deterministic":
+        two_runs_identical(sim, args[0])
+    elif check == "help":
+        help_lists_options(sim)
+    elif check == "summary":
+        summary_readable(sim, args[0])
+    else:
+        fail("unknown check " + check)
+
+
+if __name__ == "__main__":
+    main()

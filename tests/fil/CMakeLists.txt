@@ -1,0 +1,26 @@
+# Firmware-in-the-loop tests: small XC8-dialect firmwares run on the simulator,
+# asserting on recorded edges and SFR accesses in cycles.
+set(fil_firmware)
+function(fil_firmware name source)
+  pic18_add_firmware(fil_${name} SOURCES fw/${source} ${ARGN})
+  list(APPEND fil_firmware fil_${name})
+  set(fil_firmware ${fil_firmware} PARENT_SCOPE)
+endfunction()
+
+fil_firmware(t0_toggle t0_toggle.c)
+fil_firmware(t0_toggle_ps4 t0_toggle.c DEFINES T0CON_VALUE=0xC1)
+fil_firmware(t0_toggle_ps256 t0_toggle.c DEFINES T0CON_VALUE=0xC7)
+fil_firmware(t0_busy t0_busy.c)
+fil_firmware(t0_poll t0_poll.c)
+fil_firmware(t0_16bit t0_16bit.c)
+fil_firmware(latency latency.c)
+fil_firmware(priorities priorities.c)
+fil_firmware(lost lost.c)
+fil_firmware(lost_short lost.c DEFINES ISR_DELAY=100)
+fil_firmware(instance_state instance_state.c)
+
+add_executable(test_fil test_timer0_fil.cpp test_interrupts_fil.cpp)
+target_link_libraries(test_fil PRIVATE pic18periph GTest::gtest_main)
+target_compile_definitions(test_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_fil ${fil_firmware})
+gtest_discover_tests(test_fil PROPERTIES LABELS "fil;timing")

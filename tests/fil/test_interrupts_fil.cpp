@@ -1,0 +1,111 @@
+// Interrupt entry, priorities and lost interrupts with real firmware.
+#include "fil_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace pic18;
+using namespace pic18::test;
+
+// The ISR's first instruction runs kLatency Tcy after the overflow, wherever
+// in main's code the overflow falls, so RC0 rises a constant time after it.
+TEST(InterruptsFirmware, LatencyIsConstantFromTheOverflow) {
+    Mcu m(config(), firmware("latency"));
+    EdgeRecorder rc0(m.pin("RC0"), "RC0");
+    std::vector<TracedAccess> log;
+    trace(m, log);
+    m.run_until(100 * 256);
+    const IsrStats &s = m.irq().stats(Vector::High);
+    EXPECT_GE(s.count, 95u);
+    EXPECT_EQ(s.worst_latency, InterruptController::kLatency);
+    uint64_t t0_write = 0;
+    for (const TracedAccess &t : log)
+        if (t.access.addr == sfr::T0CON && t.access.write)
+            t0_write = t.cycle;
+    ASSERT_GT(t0_write, 0u);
+    auto rises = edge_cycles(rc0, true);
+    ASSERT_GE(rises.size(), 95u);
+    // Overflow k is at t0_write + 256 k (T0CON write starts the timer).
+    uint64_t first_offset = rises[0] - (t0_write + 256);
+    EXPECT_GE(first_offset, InterruptController::kLatency);
+    for (std::size_t k = 0; k < rises.size(); ++k)
+        ASSERT_EQ(rises[k], t0_write + 256 * (k + 1) + first_offset) << "interrupt " << k;
+    EXPECT_EQ(s.min_cycles, s.max_cycles);
+}
+
+namespace {
+
+struct Window {
+    uint64_t from, to;
+};
+
+std::vector<Window> high_windows(const EdgeRecorder &r) {
+    std::vector<Window> out;
+    auto rises = edge_cycles(r, true), falls = edge_cycles(r, false);
+    for (std::size_t i = 0; i < std::min(rises.size(), falls.size()); ++i)
+        out.push_back({rises[i], falls[i]});
+    return out;
+}
+
+} // namespace
+
+TEST(InterruptsFirmware, HighPreemptsLowAndNotTheReverse) {
+    Mcu m(config(), firmware("priorities"));
+    EdgeRecorder rc0(m.pin("RC0"), "RC0"), rc1(m.pin("RC1"), "RC1"), rc2(m.pin("RC2"), "RC2");
+    m.run_until(40 * 256);
+    auto low = high_windows(rc1), high = high_windows(rc2);
+    ASSERT_GE(low.size(), 3u);
+    ASSERT_GE(high.size(), 30u);
+    // Timer0 keeps its period while the low ISR runs: it is preempted.
+    for (uint64_t h : rc0.intervals_between_edges())
+        ASSERT_EQ(h, 256u);
+    std::size_t inside = 0;
+    for (const Window &l : low)
+        for (const Window &h : high) {
+            if (h.from > l.from && h.to < l.to)
+                ++inside;
+            // A low ISR never starts while a high one runs.
+            ASSERT_FALSE(l.from > h.from && l.from < h.to) << "low ISR started inside the high ISR at " << l.from;
+        }
+    EXPECT_GE(inside, 2 * low.size());
+    // Each low ISR was requested inside a high one and starts after it ended.
+    for (const Window &l : low) {
+        auto before = std::find_if(high.rbegin(), high.rend(), [&](const Window &h) { return h.to <= l.from; });
+        ASSERT_NE(before, high.rend());
+        EXPECT_LT(l.from - before->to, 20u);
+    }
+    EXPECT_EQ(m.irq().lost(Irq::TMR0), 0u);
+    EXPECT_GT(m.irq().stats(Vector::Low).worst_latency, 40u); // waited for the high ISR's busy wait
+}
+
+TEST(InterruptsFirmware, LongIsrLosesInterrupts) {
+    Mcu m(config(), firmware("lost"));
+    m.run_until(100 * 256);
+    const IsrStats &s = m.irq().stats(Vector::High);
+    // Each ISR takes > 600 Tcy: about 1 in 3 overflows is served, the others
+    // find TMR0IF still set.
+    EXPECT_GT(m.irq().lost(Irq::TMR0), 0u);
+    EXPECT_GT(s.min_cycles, 600u);
+    uint64_t raised = m.irq().raised(Irq::TMR0);
+    EXPECT_NEAR(static_cast<double>(raised), 100.0, 1.0);
+    EXPECT_LE(s.count + m.irq().lost(Irq::TMR0), raised);
+    EXPECT_GE(s.count + m.irq().lost(Irq::TMR0) + 1, raised);
+}
+
+TEST(InterruptsFirmware, ShortIsrLosesNone) {
+    Mcu m(config(), firmware("lost_short"));
+    m.run_until(100 * 256);
+    EXPECT_EQ(m.irq().lost(Irq::TMR0), 0u);
+    EXPECT_GE(m.irq().stats(Vector::High).count, 99u);
+}
+
+TEST(FirmwareInstances, TwoInstancesKeepSeparateState) {
+    auto fw = firmware("instance_state");
+    Mcu a(config(true, "a"), fw), b(config(true, "b"), fw);
+    a.run_until(10 * 256 + 100);
+    b.run_until(30 * 256 + 100);
+    a.run_until(20 * 256 + 100);
+    EXPECT_EQ(a.bus().get(sfr::LATB), 20);
+    EXPECT_EQ(b.bus().get(sfr::LATB), 30);
+}
