@@ -57,11 +57,26 @@ FirmwareInstance::FirmwareInstance(std::shared_ptr<const FirmwareImage> image) :
     const std::vector<char> &b = image_->bytes();
     bool written = ::write(fd, b.data(), b.size()) == static_cast<ssize_t>(b.size());
     std::string proc = "/proc/self/fd/" + std::to_string(fd);
+    // The descriptor stays open while the instance lives: glibc reuses an
+    // already loaded object whose file name matches, and a closed fd's
+    // /proc/self/fd name would come back for the next instance.
     handle_ = written ? dlopen(proc.c_str(), RTLD_NOW | RTLD_LOCAL) : nullptr;
-    const char *err = dlerror();
-    ::close(fd);
-    if (!handle_)
+    if (!handle_) {
+        const char *err = dlerror();
+        ::close(fd);
         fail(path, std::string("cannot load: ") + (err ? err : "short write"));
+    }
+    fd_ = fd;
+    try {
+        resolve_entry_points();
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+void FirmwareInstance::resolve_entry_points() {
+    const std::string &path = image_->path();
 
     info_ = static_cast<const pic18_pass_info *>(symbol("__pic18_pass_info", false));
     if (!info_ || info_->magic != PIC18_PASS_MAGIC)
@@ -78,9 +93,15 @@ FirmwareInstance::FirmwareInstance(std::shared_ptr<const FirmwareImage> image) :
     isr_low_ = reinterpret_cast<Entry>(symbol("__pic18_isr_low", false));
 }
 
-FirmwareInstance::~FirmwareInstance() {
+FirmwareInstance::~FirmwareInstance() { release(); }
+
+void FirmwareInstance::release() {
     if (handle_)
         dlclose(handle_);
+    if (fd_ >= 0)
+        ::close(fd_);
+    handle_ = nullptr;
+    fd_ = -1;
 }
 
 void *FirmwareInstance::symbol(const char *name, bool required) const {

@@ -48,10 +48,13 @@ public:
     Entry isr_low() const { return isr_low_; }
 
 private:
+    void resolve_entry_points();
+    void release();
     void *symbol(const char *name, bool required) const;
 
     std::shared_ptr<const FirmwareImage> image_;
     void *handle_ = nullptr;
+    int fd_ = -1;
     pic18_clock *clock_ = nullptr;
     const pic18_rt **rt_slot_ = nullptr;
     const pic18_pass_info *info_ = nullptr;

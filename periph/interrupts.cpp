@@ -2,6 +2,9 @@
 
 #include "pic18/sfr_map.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace pic18 {
 
 namespace b = pic18::bits;
@@ -65,6 +68,30 @@ InterruptController::InterruptController(Core &core, SfrBus &bus) : core_(core),
         {sfr::RCON, 0x1C, 0x93, nullptr, w},
     });
     core_.set_interrupt_hook(this);
+    build_groups();
+}
+
+void InterruptController::build_groups() {
+    for (const Source &s : kSources) {
+        int shift = s.enable_bit - s.flag_bit;
+        auto g = std::find_if(groups_.begin(), groups_.end(),
+                              [&](const Group &x) { return x.flag_reg == s.flag_reg && x.enable_reg == s.enable_reg; });
+        if (g == groups_.end())
+            g = groups_.insert(groups_.end(), Group{s.flag_reg, s.enable_reg, 0, shift});
+        else if (g->enable_shift != shift)
+            throw std::logic_error("interrupt sources of one register pair at different enable offsets");
+        g->flag_mask |= static_cast<uint8_t>(1u << s.flag_bit);
+    }
+}
+
+bool InterruptController::any_enabled_pending() const {
+    for (const Group &g : groups_) {
+        unsigned flags = bus_.get(g.flag_reg) & g.flag_mask;
+        unsigned shifted = g.enable_shift >= 0 ? flags << g.enable_shift : flags >> -g.enable_shift;
+        if (shifted & bus_.get(g.enable_reg))
+            return true;
+    }
+    return false;
 }
 
 const char *InterruptController::name(Irq source) { return kSources[static_cast<std::size_t>(source)].name; }
@@ -121,6 +148,10 @@ bool InterruptController::wanted(Vector v) const {
 // vector's request dates from the first cycle one of its sources had flag and
 // enable set, so time spent with GIE off, or in another ISR, counts as latency.
 void InterruptController::evaluate() {
+    if (!any_enabled_pending()) {
+        requested_at_ = {kNever, kNever};
+        return;
+    }
     for (Vector v : {Vector::High, Vector::Low}) {
         auto &since = requested_at_[static_cast<int>(v)];
         if (!requested(v))
@@ -141,6 +172,8 @@ bool InterruptController::requested(Vector v) const {
 }
 
 bool InterruptController::poll() {
+    if (!any_enabled_pending())
+        return false;
     for (Vector v : {Vector::High, Vector::Low}) {
         if (wanted(v)) {
             service(v);

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace pic18 {
 
@@ -61,6 +62,16 @@ public:
 private:
     struct Source;
     static const std::array<Source, kIrqCount> kSources;
+    // Sources sharing a flag and an enable register, for a quick "anything
+    // pending?" on the hot path (most syncs have nothing to vector).
+    struct Group {
+        uint16_t flag_reg, enable_reg;
+        uint8_t flag_mask;
+        int enable_shift; // enable bit = flag bit + shift, the same for the group
+    };
+    std::vector<Group> groups_;
+    void build_groups();
+    bool any_enabled_pending() const;
 
     void write_control(uint16_t addr, uint8_t old_value, uint8_t new_value);
     bool wanted(Vector v) const;

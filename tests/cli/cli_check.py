@@ -51,13 +51,14 @@ def same_with_and_without_ff(sim, fw):
         b, jb = vcd_of(sim, fw, ["--no-spin-ff"], tmp, "noff")
     if a != b:
         fail("VCD differs with and without spin fast-forward")
-    if ja["mcus"][0]["spin_skipped_cycles"] == 0:
+    skipped = ja["mcus"][0]["spin_skipped_cycles"]
+    if skipped == 0:
         fail("fast-forward skipped nothing: the check would prove nothing")
     if jb["mcus"][0]["spin_skipped_cycles"] != 0:
         fail("--no-spin-ff still skipped cycles")
     if strip_wall(ja) != strip_wall(jb):
         fail("summaries differ with and without spin fast-forward")
-    print(f"ok: {len(a)} bytes of VCD identical; fast-forward skipped {ja['mcus'][0]['spin_skipped_cycles']} cycles")
+    print(f"ok: {len(a)} bytes of VCD identical; fast-forward skipped {skipped} cycles")
 
 
 def two_runs_identical(sim, fw):

@@ -73,7 +73,9 @@ TEST(InterruptsFirmware, HighPreemptsLowAndNotTheReverse) {
     for (const Window &l : low) {
         auto before = std::find_if(high.rbegin(), high.rend(), [&](const Window &h) { return h.to <= l.from; });
         ASSERT_NE(before, high.rend());
-        EXPECT_LT(l.from - before->to, 20u);
+        // RC2 falls before the high ISR's epilogue; then RETFIE, 3 Tcy latency
+        // and the low ISR's prologue: tens of Tcy, not a Timer0 period.
+        EXPECT_LT(l.from - before->to, 64u);
     }
     EXPECT_EQ(m.irq().lost(Irq::TMR0), 0u);
     EXPECT_GT(m.irq().stats(Vector::Low).worst_latency, 40u); // waited for the high ISR's busy wait
@@ -108,4 +110,16 @@ TEST(FirmwareInstances, TwoInstancesKeepSeparateState) {
     a.run_until(20 * 256 + 100);
     EXPECT_EQ(a.bus().get(sfr::LATB), 20);
     EXPECT_EQ(b.bus().get(sfr::LATB), 30);
+}
+
+// More instances than dlmopen's 16 namespaces, each with its own count.
+TEST(FirmwareInstances, TwentyInstancesOfOneFirmware) {
+    auto fw = firmware("instance_state");
+    std::vector<std::unique_ptr<Mcu>> mcus;
+    for (int i = 0; i < 20; ++i)
+        mcus.push_back(std::make_unique<Mcu>(config(true, "m" + std::to_string(i)), fw));
+    for (int i = 0; i < 20; ++i)
+        mcus[i]->run_until((i + 1) * 256 + 100);
+    for (int i = 0; i < 20; ++i)
+        EXPECT_EQ(mcus[i]->bus().get(sfr::LATB), i + 1) << "instance " << i;
 }

@@ -36,12 +36,23 @@ TEST(Timer0Firmware, PolledFlagWithoutInterrupts) {
     Mcu m(config(), firmware("t0_poll"));
     EdgeRecorder rc0(m.pin("RC0"), "RC0"), rc1(m.pin("RC1"), "RC1");
     m.run_until(100 * 1024);
-    auto halves = rc0.intervals_between_edges();
-    ASSERT_GE(halves.size(), 90u);
-    for (uint64_t h : halves)
-        ASSERT_EQ(h, 1024u); // 256 x 1:4, polled
-    for (uint64_t h : rc1.intervals_between_edges())
-        ASSERT_EQ(h, 3 * 1024u);
+    // Polling sees the flag at the first loop iteration after the overflow,
+    // so each edge lags its overflow (every 256 x 1:4 Tcy) by less than one
+    // iteration of the poll loop, and the lag never accumulates.
+    std::vector<uint64_t> edges;
+    for (const Edge &e : rc0.edges())
+        edges.push_back(e.cycle);
+    ASSERT_GE(edges.size(), 90u);
+    uint64_t first = edges.front();
+    uint64_t worst = 0;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+        uint64_t ideal = first + 1024 * i;
+        ASSERT_GE(edges[i], ideal - std::min<uint64_t>(ideal, 16)) << "edge " << i;
+        worst = std::max(worst, edges[i] > ideal ? edges[i] - ideal : ideal - edges[i]);
+    }
+    EXPECT_LT(worst, 16u) << "poll jitter beyond one loop iteration";
+    for (std::size_t i = 0; i < rc1.edges().size(); ++i) // every third tick
+        EXPECT_NEAR(static_cast<double>(rc1.edges()[i].cycle), static_cast<double>(edges[3 * i + 2]), 40.0);
 }
 
 // TMR0H is only a buffer: reading TMR0L latches the high byte, so a 16-bit
