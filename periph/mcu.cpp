@@ -23,7 +23,8 @@ std::unique_ptr<FirmwareInstance> instance_of(const std::shared_ptr<const Firmwa
 Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
     : config_(std::move(config)), tcy_ps_(tcy_ps_for(config_.fosc_hz)), firmware_(instance_of(firmware)),
       core_(clock_of(firmware_.get(), &own_clock_)), irq_(core_, bus_), ports_(core_, bus_),
-      timer0_(core_, bus_, irq_, ports_.pin("RA4")) {
+      timer0_(core_, bus_, irq_, ports_.pin("RA4")),
+      usart_(core_, bus_, irq_, ports_.pin("RC6"), ports_.pin("RC7")) {
     if (!firmware_)
         return;
     *firmware_->clock() = pic18_clock{0, 0};
@@ -94,6 +95,8 @@ void Mcu::run_until(uint64_t cycle) {
 void Mcu::check_fault() {
     if (fault_.empty() && !irq_.fault().empty())
         fault_ = irq_.fault();
+    if (fault_.empty() && !usart_.fault().empty())
+        fault_ = usart_.fault();
     if (!fault_.empty())
         throw SimError(config_.name + ": firmware fault at cycle " + std::to_string(core_.now()) + ": " + fault_);
 }

@@ -9,6 +9,7 @@
 #include "ports.h"
 #include "sfr_bus.h"
 #include "timer0.h"
+#include "usart.h"
 
 #include <memory>
 #include <optional>
@@ -51,6 +52,7 @@ public:
     Ports &ports() { return ports_; }
     Pin &pin(const std::string &name) { return ports_.pin(name); }
     Timer0 &timer0() { return timer0_; }
+    Usart &usart() { return usart_; }
     const FirmwareInstance *firmware() const { return firmware_.get(); }
 
 private:
@@ -72,6 +74,7 @@ private:
     InterruptController irq_;
     Ports ports_;
     Timer0 timer0_;
+    Usart usart_;
     std::unique_ptr<Fiber> fiber_;
     std::string fault_;
     bool main_returned_ = false;

@@ -13,8 +13,13 @@ void Pin::drive_external(uint64_t cycle, std::optional<bool> level) {
     resolve(cycle);
 }
 
+void Pin::drive_peripheral(uint64_t cycle, std::optional<bool> level) {
+    peripheral_ = level;
+    resolve(cycle);
+}
+
 void Pin::resolve(uint64_t cycle) {
-    bool level = output_ ? latch_ : external_.value_or(false);
+    bool level = peripheral_ ? *peripheral_ : output_ ? latch_ : external_.value_or(false);
     if (level == level_)
         return;
     level_ = level;

@@ -25,6 +25,9 @@ public:
     // An outside source; nullopt releases the line.  An undriven input
     // reads 0 (weak pull-ups are not modelled; docs/decisions.md).
     void drive_external(uint64_t cycle, std::optional<bool> level);
+    // A peripheral that takes the pin over from the port (the USART's TX
+    // while SPEN); nullopt hands it back.
+    void drive_peripheral(uint64_t cycle, std::optional<bool> level);
 
     void listen(Listener l) { listeners_.push_back(std::move(l)); }
 
@@ -35,6 +38,7 @@ private:
     bool output_ = false;
     bool latch_ = false;
     std::optional<bool> external_;
+    std::optional<bool> peripheral_;
     bool level_ = false;
     std::vector<Listener> listeners_;
 };

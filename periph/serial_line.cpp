@@ -1,0 +1,123 @@
+#include "serial_line.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace pic18 {
+
+std::vector<uint8_t> MemoryStream::bytes() const {
+    std::vector<uint8_t> out;
+    for (const SerialWord &w : words)
+        out.push_back(static_cast<uint8_t>(w.data));
+    return out;
+}
+
+SerialLine::SerialLine(Mcu &mcu, ByteEndpoint &sink, SerialLineConfig config)
+    : mcu_(mcu), sink_(sink), config_(config), rx_pin_(mcu.pin("RC7")), tx_edge_(this, &SerialLine::on_tx_edge),
+      rx_sample_(this, &SerialLine::on_rx_sample) {
+    if (config_.data_bits != 8 && config_.data_bits != 9)
+        throw std::invalid_argument("a serial line carries 8 or 9 data bits");
+    // The fastest asynchronous rate of the USART is Fosc/16 (BRGH=1, SPBRG=0).
+    if (!(config_.baud >= 0) || config_.baud > mcu.config().fosc_hz / 16)
+        throw std::invalid_argument("serial line baud rate must be above 0 and at most Fosc/16");
+    rx_pin_.drive_external(mcu_.now(), true); // an idle line is high
+    mcu_.pin("RC6").listen([this](uint64_t cycle, bool level) { on_tx_line(cycle, level); });
+    mcu_.usart().on_receiver_ready([this] {
+        mcu_started_ = true;
+        if (!tx_busy_ && !queue_.empty())
+            start_frame(mcu_.now());
+    });
+}
+
+double SerialLine::bit_cycles() const {
+    if (config_.baud > 0)
+        return mcu_.config().fosc_hz / 4 / config_.baud;
+    return static_cast<double>(mcu_.usart().bit_cycles());
+}
+
+// Bit boundaries are computed from the frame's start, so rounding to whole
+// Tcy never accumulates over a frame.
+uint64_t SerialLine::bit_edge(uint64_t start, double bit, unsigned k, double fraction) const {
+    return start + static_cast<uint64_t>(std::llround((k + fraction) * bit));
+}
+
+void SerialLine::send(uint16_t word) {
+    queue_.push_back(static_cast<uint16_t>(word & ((1u << config_.data_bits) - 1)));
+    mcu_started_ = mcu_started_ || mcu_.usart().receiving();
+    if (!tx_busy_ && mcu_started_)
+        start_frame(mcu_.now());
+}
+
+// ---- Transmitter: drives RC7 ----
+
+void SerialLine::start_frame(uint64_t at) {
+    tx_word_ = queue_.front();
+    queue_.pop_front();
+    tx_busy_ = true;
+    tx_start_ = at;
+    tx_bit_ = bit_cycles();
+    tx_next_ = 1;
+    rx_pin_.drive_external(at, false); // start bit
+    mcu_.core().schedule(tx_edge_, bit_edge(at, tx_bit_, 1, 0));
+}
+
+void SerialLine::on_tx_edge(void *self, uint64_t when) { static_cast<SerialLine *>(self)->drive_edge(when); }
+
+void SerialLine::drive_edge(uint64_t at) {
+    unsigned n = config_.data_bits;
+    if (tx_next_ <= n + 1) {
+        bool level = tx_next_ > n || ((tx_word_ >> (tx_next_ - 1)) & 1);
+        rx_pin_.drive_external(at, level);
+        ++tx_next_;
+        mcu_.core().schedule(tx_edge_, bit_edge(tx_start_, tx_bit_, tx_next_, 0));
+        return;
+    }
+    ++stats_.sent;
+    tx_busy_ = false;
+    if (!queue_.empty())
+        start_frame(at);
+}
+
+// ---- Receiver: decodes RC6 ----
+
+bool SerialLine::line_before(uint64_t cycle) const { return line_changed_ >= cycle ? line_prev_ : line_; }
+
+void SerialLine::on_tx_line(uint64_t cycle, bool level) {
+    if (cycle != line_changed_) {
+        line_prev_ = line_;
+        line_changed_ = cycle;
+    }
+    line_ = level;
+    if (level || rx_busy_)
+        return;
+    rx_busy_ = true;
+    rx_start_ = cycle;
+    rx_bit_ = bit_cycles();
+    rx_index_ = 0;
+    rx_word_ = 0;
+    mcu_.core().schedule(rx_sample_, bit_edge(cycle, rx_bit_, 0, 0.5));
+}
+
+void SerialLine::on_rx_sample(void *self, uint64_t when) { static_cast<SerialLine *>(self)->sample(when); }
+
+void SerialLine::sample(uint64_t at) {
+    bool v = line_before(at);
+    unsigned n = config_.data_bits;
+    if (rx_index_ == 0 && v) { // not a start bit after all
+        rx_busy_ = false;
+        return;
+    }
+    if (rx_index_ == n + 1) {
+        rx_busy_ = false;
+        ++stats_.received;
+        stats_.framing_errors += v ? 0 : 1;
+        sink_.received(SerialWord{at, rx_word_, !v});
+        return;
+    }
+    if (rx_index_ > 0 && v)
+        rx_word_ |= static_cast<uint16_t>(1u << (rx_index_ - 1));
+    ++rx_index_;
+    mcu_.core().schedule(rx_sample_, bit_edge(rx_start_, rx_bit_, rx_index_, 0.5));
+}
+
+} // namespace pic18

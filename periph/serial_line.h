@@ -1,0 +1,98 @@
+// The far end of the USART's wires: another UART at its own baud rate,
+// modelled bit by bit.  Its transmitter drives RC7 with start, data and stop
+// bits timed in simulated cycles at ITS baud; the MCU's receiver samples that
+// waveform at the MCU's own bit timing.  Its receiver decodes RC6 at its own
+// baud, one sample at the centre of each bit.  So a baud mismatch corrupts
+// both directions the way it does on a real line.  Words it decodes go to a
+// ByteEndpoint: an in-memory stream for tests, a pseudo-terminal for the
+// runner (usart_pty.h).
+#pragma once
+
+#include "mcu.h"
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+namespace pic18 {
+
+struct SerialWord {
+    uint64_t cycle;     // the sampling cycle of the stop bit
+    uint16_t data;      // 8 or 9 bits
+    bool framing_error; // the stop bit read 0
+};
+
+class ByteEndpoint {
+public:
+    virtual ~ByteEndpoint() = default;
+    // A word the far end decoded from the TX line.
+    virtual void received(const SerialWord &w) = 0;
+};
+
+// Keeps what the far end received, for tests.
+class MemoryStream : public ByteEndpoint {
+public:
+    void received(const SerialWord &w) override { words.push_back(w); }
+    std::vector<uint8_t> bytes() const;
+    std::vector<SerialWord> words;
+};
+
+struct SerialLineConfig {
+    double baud = 0;        // 0: whatever rate the firmware set (SPBRG, BRGH), exactly
+    unsigned data_bits = 8; // 8 or 9
+};
+
+struct SerialLineStats {
+    uint64_t sent = 0, received = 0, framing_errors = 0;
+};
+
+class SerialLine {
+public:
+    // Throws std::invalid_argument for a baud the line cannot carry.
+    SerialLine(Mcu &mcu, ByteEndpoint &sink, SerialLineConfig config = {});
+
+    // Queue a word; its frame starts at the current cycle at the earliest,
+    // right after the frames queued before it, and not before the MCU's
+    // receiver has first been enabled (the far end waits for the board to
+    // start; later, it sends whether the MCU listens or not).
+    void send(uint16_t word);
+    std::size_t queued() const { return queue_.size() + (tx_busy_ ? 1 : 0); }
+    const SerialLineStats &stats() const { return stats_; }
+    // Tcy per bit the far end uses now.
+    double bit_cycles() const;
+
+private:
+    void start_frame(uint64_t at);
+    void drive_edge(uint64_t at);
+    void on_tx_line(uint64_t cycle, bool level);
+    void sample(uint64_t at);
+    bool line_before(uint64_t cycle) const;
+    uint64_t bit_edge(uint64_t start, double bit, unsigned k, double fraction) const;
+    static void on_tx_edge(void *self, uint64_t when);
+    static void on_rx_sample(void *self, uint64_t when);
+
+    Mcu &mcu_;
+    ByteEndpoint &sink_;
+    SerialLineConfig config_;
+    Pin &rx_pin_; // the MCU's RX: the far end drives it
+    Event tx_edge_, rx_sample_;
+    SerialLineStats stats_;
+
+    std::deque<uint16_t> queue_;
+    bool mcu_started_ = false; // its receiver has been enabled once
+    bool tx_busy_ = false;
+    uint16_t tx_word_ = 0;
+    uint64_t tx_start_ = 0;
+    double tx_bit_ = 0;
+    unsigned tx_next_ = 0; // next bit boundary of the frame: 1..data bits+2
+
+    bool rx_busy_ = false;
+    uint64_t rx_start_ = 0;
+    double rx_bit_ = 0;
+    unsigned rx_index_ = 0;
+    uint16_t rx_word_ = 0;
+    bool line_ = false, line_prev_ = false;
+    uint64_t line_changed_ = 0;
+};
+
+} // namespace pic18

@@ -1,0 +1,115 @@
+// USART (datasheet chapter "Addressable Universal Synchronous Asynchronous
+// Receiver Transmitter"), asynchronous mode only; synchronous mode (SYNC=1)
+// is not modelled and stops the run with an error.
+//
+// Baud rate generator: one bit lasts 16(SPBRG+1) Tcy with BRGH=0 and
+// 4(SPBRG+1) Tcy with BRGH=1 (Fosc/(64(X+1)) and Fosc/(16(X+1))).
+// Transmitter: TXREG -> TSR one Tcy after a write if the TSR is empty, else
+// when the stop bit ends; TXIF = TXREG empty, TRMT = TSR empty; the frame
+// (start, 8 or 9 data bits LSB first, stop) drives RC6 while SPEN.
+// Receiver: a falling edge on RC7 starts a frame; each bit is the majority of
+// three samples at the 7th, 8th and 9th sixteenth of the bit; after the stop
+// bit the word enters a two-deep FIFO (RCREG) with its FERR and RX9D, or,
+// if the FIFO is full, sets OERR, which stops reception until CREN is
+// cleared.  Nothing ticks: every bit is an event.
+#pragma once
+
+#include "core.h"
+#include "interrupts.h"
+#include "pin.h"
+#include "sfr_bus.h"
+
+#include <deque>
+#include <functional>
+#include <string>
+
+namespace pic18 {
+
+struct UsartStats {
+    uint64_t sent = 0;           // frames whose stop bit TX completed
+    uint64_t received = 0;       // words that entered the RCREG FIFO
+    uint64_t framing_errors = 0; // received frames whose stop bit was 0
+    uint64_t overruns = 0;       // words lost because the FIFO was full (OERR set)
+};
+
+class Usart {
+public:
+    static constexpr unsigned kFifoDepth = 2;
+    // Sixteenths of a bit at which the receiver takes its three samples.
+    static constexpr unsigned kFirstSample = 7;
+
+    Usart(Core &core, SfrBus &bus, InterruptController &irq, Pin &tx, Pin &rx);
+
+    // Tcy per bit from SPBRG and BRGH (asynchronous mode).
+    uint64_t bit_cycles() const;
+    // SPEN and CREN set and no overrun: a frame on RC7 would be received.
+    bool receiving() const;
+    // Called when the receiver becomes ready to receive (a far end that
+    // waits for the board to start listens here).
+    void on_receiver_ready(std::function<void()> f) { ready_listener_ = std::move(f); }
+    const UsartStats &stats() const { return stats_; }
+    // The reason the run must stop (synchronous mode), or empty.
+    const std::string &fault() const { return fault_; }
+
+private:
+    struct Word {
+        uint16_t data; // 8 or 9 bits
+        bool ferr;
+    };
+
+    void write_txsta(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    void write_rcsta(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    void write_txreg(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t read_rcreg(uint16_t addr);
+
+    // Transmitter.
+    bool tx_enabled() const;
+    void schedule_load(uint64_t at);
+    void load_tsr(uint64_t at);
+    void send_next_bit(uint64_t at);
+    void reset_transmitter();
+    void drive_tx(bool level);
+    static void on_load(void *self, uint64_t when);
+    static void on_tx_bit(void *self, uint64_t when);
+
+    // Receiver.
+    void on_rx_line(uint64_t cycle, bool level);
+    bool line_before(uint64_t cycle) const;
+    uint64_t sample_cycle(unsigned bit, unsigned sample) const;
+    void take_bit(bool value);
+    void finish_frame(bool stop);
+    void show_fifo_head();
+    void reset_receiver();
+    static void on_sample(void *self, uint64_t when);
+
+    void set_status(Irq flag, bool on);
+    void stop(const std::string &why);
+
+    Core &core_;
+    SfrBus &bus_;
+    InterruptController &irq_;
+    Pin &tx_;
+    Event load_, tx_bit_, sample_;
+
+    bool txreg_full_ = false;
+    uint16_t tsr_ = 0;         // the frame's data bits, shifted out LSB first
+    unsigned tx_data_bits_ = 0;
+    unsigned tx_next_ = 0;     // bit of the frame to drive next: 1..data bits, then stop, then end
+    uint64_t tx_bit_cycles_ = 0;
+    bool tx_level_ = true;     // the line idles high
+
+    bool rx_busy_ = false;
+    uint64_t rx_start_ = 0;    // cycle of the start bit's falling edge
+    uint64_t rx_tick_q_ = 0;   // one sixteenth of a bit, in Fosc clocks
+    unsigned rx_bit_ = 0, rx_sample_ = 0, rx_ones_ = 0, rx_data_bits_ = 0;
+    uint16_t rsr_ = 0;
+    bool line_ = false, line_prev_ = false;
+    uint64_t line_changed_ = 0;
+    std::deque<Word> fifo_;
+
+    UsartStats stats_;
+    std::function<void()> ready_listener_;
+    std::string fault_;
+};
+
+} // namespace pic18

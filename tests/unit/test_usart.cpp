@@ -1,0 +1,264 @@
+// The USART at register level: baud, frame timing, TXIF/TRMT, 9-bit, the
+// two-deep FIFO, OERR and FERR, against a bit-level far end.
+#include "recorder.h"
+#include "serial_line.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+using namespace pic18;
+using namespace pic18::test;
+namespace b = pic18::bits;
+
+namespace {
+
+constexpr uint8_t kTxOn = 1u << b::TXSTA::TXEN;
+constexpr uint8_t kBrgh = 1u << b::TXSTA::BRGH;
+constexpr uint8_t kSpen = 1u << b::RCSTA::SPEN;
+constexpr uint8_t kCren = 1u << b::RCSTA::CREN;
+
+bool txif(Mcu &m) { return m.irq().flag(Irq::TX); }
+bool rcif(Mcu &m) { return m.irq().flag(Irq::RC); }
+bool trmt(Mcu &m) { return m.bus().bit(sfr::TXSTA, b::TXSTA::TRMT); }
+
+// SPBRG, TXSTA, RCSTA as firmware would set them, at cycle 10.
+void setup(Mcu &m, uint8_t spbrg, uint8_t txsta, uint8_t rcsta = kSpen | kCren) {
+    write_at(m, 10, sfr::SPBRG, spbrg);
+    m.bus().write(sfr::TXSTA, txsta);
+    m.bus().write(sfr::RCSTA, rcsta);
+}
+
+// Edges from cycle 100 on (after the set-up, whose SPEN raises the line).
+std::vector<uint64_t> edge_times(const EdgeRecorder &r) {
+    std::vector<uint64_t> out;
+    for (const Edge &e : r.edges())
+        if (e.cycle >= 100)
+            out.push_back(e.cycle);
+    return out;
+}
+
+} // namespace
+
+TEST(Usart, ResetState) {
+    Mcu m(bare_config());
+    EXPECT_EQ(m.bus().read(sfr::TXSTA), 0x02); // TRMT: the TSR is empty
+    EXPECT_EQ(m.bus().read(sfr::RCSTA), 0x00);
+    EXPECT_FALSE(txif(m));
+    EXPECT_FALSE(rcif(m));
+}
+
+TEST(Usart, BitTimeFromSpbrgAndBrgh) {
+    Mcu m(bare_config());
+    struct Case { uint8_t spbrg; bool brgh; uint64_t tcy; };
+    // 40 MHz: 9615 Bd, 113636 Bd, 19231 Bd, and the fastest rate, Fosc/16.
+    for (Case c : {Case{64, false, 1040}, Case{21, true, 88}, Case{129, true, 520}, Case{0, true, 4}, Case{255, false, 4096}}) {
+        m.bus().write(sfr::SPBRG, c.spbrg);
+        m.bus().write(sfr::TXSTA, c.brgh ? kBrgh : 0);
+        EXPECT_EQ(m.usart().bit_cycles(), c.tcy) << int(c.spbrg) << " BRGH " << c.brgh;
+    }
+}
+
+TEST(Usart, FrameIsTenBitTimesExactly) {
+    for (bool brgh : {false, true}) {
+        Mcu m(bare_config());
+        EdgeRecorder tx(m.pin("RC6"), "RC6");
+        setup(m, 21, kTxOn | (brgh ? kBrgh : 0));
+        uint64_t bit = brgh ? 88 : 352;
+        EXPECT_TRUE(m.pin("RC6").level()) << "SPEN: the line idles high";
+        write_at(m, 100, sfr::TXREG, 0x55); // 0,1,0,1,0,1,0,1,0,1: an edge every bit
+        std::vector<uint64_t> expected;
+        for (uint64_t k = 0; k < 10; ++k)
+            expected.push_back(101 + k * bit); // the start bit begins 1 Tcy after the write
+        m.run_until(101 + 10 * bit - 1);
+        EXPECT_FALSE(trmt(m));
+        m.run_until(101 + 10 * bit);
+        EXPECT_TRUE(trmt(m)) << "TSR empty when the stop bit ends";
+        EXPECT_EQ(edge_times(tx), expected);
+        EXPECT_EQ(m.usart().stats().sent, 1u);
+    }
+}
+
+TEST(Usart, TxifAndTrmtSequence) {
+    Mcu m(bare_config());
+    EdgeRecorder tx(m.pin("RC6"), "RC6");
+    setup(m, 21, kBrgh);
+    EXPECT_FALSE(txif(m));
+    write_at(m, 20, sfr::TXSTA, kBrgh | kTxOn);
+    EXPECT_TRUE(txif(m)) << "setting TXEN sets TXIF";
+    write_at(m, 100, sfr::TXREG, 'A');
+    EXPECT_FALSE(txif(m));
+    EXPECT_TRUE(trmt(m));
+    m.run_until(101);
+    EXPECT_TRUE(txif(m)) << "TXREG moved to the empty TSR";
+    EXPECT_FALSE(trmt(m));
+    write_at(m, 200, sfr::TXREG, 'B');
+    EXPECT_FALSE(txif(m));
+    m.run_until(101 + 880 - 1);
+    EXPECT_FALSE(txif(m)) << "B waits in TXREG for the stop bit to end";
+    m.run_until(101 + 880);
+    EXPECT_TRUE(txif(m));
+    EXPECT_FALSE(trmt(m));
+    EXPECT_EQ(tx.edges()[tx.edges().size() - 1].cycle, 101 + 880u) << "B's start bit follows A's stop bit";
+    m.run_until(101 + 2 * 880);
+    EXPECT_TRUE(trmt(m));
+    EXPECT_EQ(m.irq().lost(Irq::TX), 0u) << "a status flag is not a lost interrupt";
+}
+
+TEST(Usart, NineBitTransmitSendsTx9d) {
+    Mcu m(bare_config());
+    EdgeRecorder tx(m.pin("RC6"), "RC6");
+    constexpr uint8_t kTx9 = 1u << b::TXSTA::TX9, kTx9d = 1u << b::TXSTA::TX9D;
+    setup(m, 21, kTxOn | kBrgh | kTx9 | kTx9d);
+    write_at(m, 100, sfr::TXREG, 0x00);
+    m.run_until(101 + 11 * 88);
+    // start and 8 zero bits, then bit 8 (TX9D=1) and the stop bit high.
+    EXPECT_EQ(edge_times(tx), (std::vector<uint64_t>{101, 101 + 9 * 88}));
+    EXPECT_TRUE(trmt(m));
+}
+
+TEST(Usart, TxPinBelongsToThePortWithoutSpen) {
+    Mcu m(bare_config());
+    EXPECT_FALSE(m.pin("RC6").level());
+    setup(m, 21, kTxOn | kBrgh, kSpen);
+    EXPECT_TRUE(m.pin("RC6").level());
+    write_at(m, 50, sfr::RCSTA, 0);
+    EXPECT_FALSE(m.pin("RC6").level()) << "the port (an input, undriven) has it back";
+}
+
+TEST(Usart, ReceivesWhatTheFarEndSends) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out);
+    setup(m, 21, kTxOn | kBrgh);
+    line.send(0xA5);
+    m.run_until(10 + 9 * 88);
+    EXPECT_FALSE(rcif(m));
+    m.run_until(10 + 10 * 88);
+    EXPECT_TRUE(rcif(m)) << "the word enters RCREG after the stop bit's samples";
+    EXPECT_FALSE(m.bus().bit(sfr::RCSTA, b::RCSTA::FERR));
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 0xA5);
+    EXPECT_FALSE(rcif(m));
+    EXPECT_EQ(m.usart().stats().received, 1u);
+}
+
+// The stop bit's third sample is at 9 + 9/16 bits = 841.5 Tcy: RCIF at 842.
+TEST(Usart, RcifRisesAtTheStopBitsLastSample) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out);
+    setup(m, 21, kBrgh);
+    m.run_until(100);
+    line.send(0xFF);
+    m.run_until(100 + 841);
+    EXPECT_FALSE(rcif(m));
+    m.run_until(100 + 842);
+    EXPECT_TRUE(rcif(m));
+}
+
+TEST(Usart, NineBitReceiveKeepsRx9dWithEachWord) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out, SerialLineConfig{0, 9});
+    setup(m, 21, kBrgh, kSpen | kCren | (1u << b::RCSTA::RX9));
+    line.send(0x1A5);
+    line.send(0x05A);
+    m.run_until(3000);
+    EXPECT_TRUE(m.bus().bit(sfr::RCSTA, b::RCSTA::RX9D));
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 0xA5);
+    EXPECT_FALSE(m.bus().bit(sfr::RCSTA, b::RCSTA::RX9D)) << "RX9D of the second word";
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 0x5A);
+}
+
+TEST(Usart, NineBitTransmitReachesTheFarEnd) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out, SerialLineConfig{0, 9});
+    constexpr uint8_t kTx9 = 1u << b::TXSTA::TX9, kTx9d = 1u << b::TXSTA::TX9D;
+    setup(m, 21, kTxOn | kBrgh | kTx9 | kTx9d);
+    write_at(m, 100, sfr::TXREG, 0x3C);
+    m.run_until(2000);
+    ASSERT_EQ(out.words.size(), 1u);
+    EXPECT_EQ(out.words[0].data, 0x13C);
+    EXPECT_FALSE(out.words[0].framing_error);
+}
+
+TEST(Usart, ThirdWordOverrunsAndStopsReceptionUntilCrenToggles) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out);
+    setup(m, 21, kBrgh);
+    for (uint8_t c : {'a', 'b', 'c'})
+        line.send(c);
+    // The far end starts when the receiver is enabled, at cycle 10.
+    m.run_until(10 + 2 * 880 + 842 - 1);
+    EXPECT_FALSE(m.bus().bit(sfr::RCSTA, b::RCSTA::OERR));
+    m.run_until(10 + 2 * 880 + 842);
+    EXPECT_TRUE(m.bus().bit(sfr::RCSTA, b::RCSTA::OERR)) << "at the third stop bit";
+    EXPECT_FALSE(m.usart().receiving());
+    line.send('d'); // lost: the receiver is stopped
+    m.run_until(6000);
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 'a');
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 'b');
+    EXPECT_FALSE(rcif(m));
+    EXPECT_TRUE(m.bus().bit(sfr::RCSTA, b::RCSTA::OERR)) << "reading does not clear OERR";
+    m.bus().write(sfr::RCSTA, kSpen);
+    EXPECT_FALSE(m.bus().bit(sfr::RCSTA, b::RCSTA::OERR)) << "clearing CREN clears OERR";
+    m.bus().write(sfr::RCSTA, kSpen | kCren);
+    line.send('e');
+    m.run_until(8000);
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 'e');
+    EXPECT_EQ(m.usart().stats().received, 3u);
+    EXPECT_EQ(m.usart().stats().overruns, 1u);
+}
+
+TEST(Usart, HalfBaudFarEndGivesFramingErrors) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out, SerialLineConfig{57600, 8});
+    setup(m, 21, kBrgh);
+    line.send(0x00);
+    m.run_until(2000);
+    ASSERT_TRUE(rcif(m));
+    EXPECT_TRUE(m.bus().bit(sfr::RCSTA, b::RCSTA::FERR)) << "the stop bit sampled inside a zero data bit";
+    m.bus().read(sfr::RCREG);
+    EXPECT_FALSE(m.bus().bit(sfr::RCSTA, b::RCSTA::FERR)) << "FERR goes with its word";
+    EXPECT_GE(m.usart().stats().framing_errors, 1u);
+}
+
+// 115200 Bd against SPBRG 21 (113636 Bd, -1.36 %): every byte gets through,
+// both ways.  Against 57600 Bd the bytes are corrupted both ways, and the
+// USART sees framing errors.
+TEST(Usart, SmallMismatchWorksLargeMismatchCorrupts) {
+    for (double baud : {115200.0, 57600.0}) {
+        Mcu m(bare_config());
+        MemoryStream out;
+        SerialLine line(m, out, SerialLineConfig{baud, 8});
+        setup(m, 21, kTxOn | kBrgh);
+        std::vector<uint8_t> got, sent;
+        uint64_t t = 100;
+        for (unsigned v = 0; v < 256; ++v, t += 2000) {
+            line.send(static_cast<uint16_t>(v));
+            write_at(m, t, sfr::TXREG, static_cast<uint8_t>(v));
+            sent.push_back(static_cast<uint8_t>(v));
+            m.run_until(t + 1900);
+            while (rcif(m))
+                got.push_back(m.bus().read(sfr::RCREG));
+        }
+        if (baud == 115200.0) {
+            EXPECT_EQ(got, sent);
+            EXPECT_EQ(out.bytes(), sent);
+            EXPECT_EQ(m.usart().stats().framing_errors, 0u);
+            EXPECT_EQ(line.stats().framing_errors, 0u);
+        } else {
+            EXPECT_NE(got, sent);
+            EXPECT_NE(out.bytes(), sent);
+            EXPECT_GT(m.usart().stats().framing_errors, 0u);
+        }
+    }
+}
+
+TEST(Usart, SynchronousModeIsAClearError) {
+    Mcu m(bare_config());
+    write_at(m, 10, sfr::TXSTA, 1u << b::TXSTA::SYNC);
+    EXPECT_THROW(m.run_until(20), SimError);
+}
