@@ -1,5 +1,6 @@
 # The MCU model: core (time, events, fibers, loader) and the peripherals.
 add_library(pic18periph STATIC
+  adc.cpp analog.cpp timer1.cpp timer2.cpp
   core.cpp fiber.cpp firmware.cpp interrupts.cpp mcu.cpp pin.cpp ports.cpp
   recorder.cpp sfr_bus.cpp system.cpp timer0.cpp vcd.cpp
   usart.cpp serial_line.cpp)

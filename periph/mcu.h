@@ -2,6 +2,7 @@
 // the firmware instance running on its own fiber.
 #pragma once
 
+#include "adc.h"
 #include "core.h"
 #include "fiber.h"
 #include "firmware.h"
@@ -9,6 +10,8 @@
 #include "ports.h"
 #include "sfr_bus.h"
 #include "timer0.h"
+#include "timer1.h"
+#include "timer2.h"
 #include "usart.h"
 
 #include <memory>
@@ -52,6 +55,11 @@ public:
     Ports &ports() { return ports_; }
     Pin &pin(const std::string &name) { return ports_.pin(name); }
     Timer0 &timer0() { return timer0_; }
+    Timer1 &timer1() { return timer1_; }
+    Timer2 &timer2() { return timer2_; }
+    Adc &adc() { return adc_; }
+    // The analog side of AN0..AN4 (RA0-RA3, RA5).
+    AnalogNet &an(int channel) { return adc_.an(channel); }
     Usart &usart() { return usart_; }
     const FirmwareInstance *firmware() const { return firmware_.get(); }
 
@@ -74,6 +82,9 @@ private:
     InterruptController irq_;
     Ports ports_;
     Timer0 timer0_;
+    Timer1 timer1_;
+    Timer2 timer2_;
+    Adc adc_;
     Usart usart_;
     std::unique_ptr<Fiber> fiber_;
     std::string fault_;

@@ -27,7 +27,7 @@ uint8_t Port::levels() const {
     return v;
 }
 
-uint8_t Port::read_port(uint16_t) { return levels(); }
+uint8_t Port::read_port(uint16_t) { return levels() & ~analog_; }
 
 void Port::write_port(uint16_t, uint8_t, uint8_t new_value) {
     bus_.set(lat_addr_, new_value);

@@ -25,6 +25,8 @@ public:
     uint8_t latch() const { return bus_.get(lat_addr_); }
     uint8_t tris() const { return bus_.get(tris_addr_); }
     uint8_t levels() const;
+    // Pins the A/D configures as analog inputs (PCFG) read 0 in PORTx.
+    void set_analog_mask(uint8_t bits) { analog_ = bits; }
 
 private:
     uint8_t read_port(uint16_t addr);
@@ -37,6 +39,7 @@ private:
     SfrBus &bus_;
     uint16_t port_addr_, lat_addr_, tris_addr_;
     uint8_t mask_;
+    uint8_t analog_ = 0;
     std::deque<Pin> pins_; // stable addresses: listeners keep references
 };
 

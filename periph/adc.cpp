@@ -1,0 +1,179 @@
+#include "adc.h"
+
+#include "pic18/sfr_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pic18 {
+
+namespace b = pic18::bits;
+
+namespace {
+
+const AnalogNet::Drive kNothing{}; // CHS 5..7: no input on the F258
+
+// ANn -> the PORTA bit of its pin: AN0..AN3 = RA0..RA3, AN4 = RA5.
+uint8_t porta_bits(uint8_t analog) { return static_cast<uint8_t>((analog & 0x0F) | ((analog & 0x10) << 1)); }
+
+} // namespace
+
+// PCFG3:0, fact sheet 5.3 (docs/decisions.md A5); the F258 has AN0..AN4.
+const std::array<Adc::Pcfg, 16> Adc::kPcfg = {{
+    {0x1F, false, false}, {0x1F, true, false}, {0x1F, false, false}, {0x1F, true, false},
+    {0x0B, false, false}, {0x0B, true, false}, {0x00, false, false}, {0x00, false, false},
+    {0x1F, true, true},   {0x1F, false, false}, {0x1F, true, false},  {0x1F, true, true},
+    {0x1F, true, true},   {0x0F, true, true},   {0x01, false, false}, {0x0D, true, true},
+}};
+
+Adc::Adc(Core &core, SfrBus &bus, InterruptController &irq, Port &porta, uint64_t tcy_ps)
+    : core_(core), bus_(bus), irq_(irq), porta_(porta), tcy_ps_(tcy_ps), done_(this, &Adc::on_done) {
+    // ADCON0 bit 1 and ADCON1 bits 5:4 are unimplemented; ADRES is unknown
+    // after power-on and reads 0 here.
+    bus_.define(this, {
+        {sfr::ADCON0, 0x00, 0xFD, nullptr, wr<&Adc::write_adcon0>},
+        {sfr::ADCON1, 0x00, 0xCF, nullptr, wr<&Adc::write_adcon1>},
+        {sfr::ADRESL, 0x00, 0xFF},
+        {sfr::ADRESH, 0x00, 0xFF},
+    });
+    for (int ch = 0; ch < kChannels; ++ch)
+        an(ch).listen([this, ch](uint64_t cycle) { on_net(ch, cycle); });
+    porta_.set_analog_mask(porta_bits(pcfg().analog));
+}
+
+const Adc::Pcfg &Adc::pcfg() const { return kPcfg[bus_.get(sfr::ADCON1) & 0x0F]; }
+
+int Adc::selected() const {
+    int chs = (bus_.get(sfr::ADCON0) >> b::ADCON0::CHS) & 0x07;
+    return chs < kChannels ? chs : -1;
+}
+
+const AnalogNet::Drive &Adc::input() const {
+    int ch = selected();
+    return ch < 0 ? kNothing : nets_[static_cast<std::size_t>(ch)].current();
+}
+
+// The sampling switch is closed while the converter is on and idle.
+bool Adc::tracking() const { return bus_.bit(sfr::ADCON0, b::ADCON0::ADON) && !converting(); }
+
+// TAD: 2, 4, 8, 16, 32 or 64 Tosc (ADCS2:ADCS0 = 000, 100, 001, 101, 010,
+// 110), or 0 for the internal RC oscillator (x11).
+unsigned Adc::tad_tosc() const {
+    unsigned adcs = (bus_.get(sfr::ADCON0) >> b::ADCON0::ADCS) & 0x03;
+    if (adcs == 3)
+        return 0;
+    return (2u << (2 * adcs)) << (bus_.bit(sfr::ADCON1, b::ADCON1::ADCS2) ? 1 : 0);
+}
+
+uint64_t Adc::tad_ps() const {
+    unsigned tosc = tad_tosc();
+    return tosc ? tosc * tcy_ps_ / 4 : kRcTadPs;
+}
+
+// 12 TAD: with a TAD of k Tosc exactly 3k Tcy.  The RC oscillator runs
+// independently of Tcy: the result lands at the first Tcy boundary after.
+uint64_t Adc::conversion_cycles() const {
+    if (unsigned tosc = tad_tosc())
+        return kTadPerConversion * tosc / 4;
+    return (kTadPerConversion * kRcTadPs + tcy_ps_ - 1) / tcy_ps_;
+}
+
+double Adc::hold_voltage() {
+    settle(core_.now(), input());
+    return v_hold_;
+}
+
+// Bring CHOLD from settled_at_ to `to` under `drive`, the input in force
+// over that interval.  A constant input is exact; an open input (or a
+// disconnected capacitor) keeps the charge.
+void Adc::settle(uint64_t to, const AnalogNet::Drive &drive) {
+    if (to <= settled_at_)
+        return;
+    if (tracking() && !drive.open()) {
+        double tau = kCHold * (kRic + kRss + drive.ohms) / (static_cast<double>(tcy_ps_) * 1e-12);
+        if (drive.wave)
+            settle_continuous(settled_at_, to, drive, tau);
+        else
+            v_hold_ = drive.volts + (v_hold_ - drive.volts) * std::exp(-static_cast<double>(to - settled_at_) / tau);
+    }
+    settled_at_ = to;
+}
+
+// A function input is held over steps of tau/8 (at least one Tcy) at its
+// value in the middle of each step.  Only the last 40 tau matter: whatever
+// happened before has decayed below e^-40.
+void Adc::settle_continuous(uint64_t from, uint64_t to, const AnalogNet::Drive &drive, double tau) {
+    uint64_t memory = static_cast<uint64_t>(40 * tau) + 1;
+    if (to - from > memory)
+        from = to - memory;
+    uint64_t step = std::max<uint64_t>(1, static_cast<uint64_t>(tau / 8));
+    for (uint64_t c = from; c < to; c += step) {
+        uint64_t n = std::min(step, to - c);
+        double vin = drive.at(c + n / 2);
+        v_hold_ = vin + (v_hold_ - vin) * std::exp(-static_cast<double>(n) / tau);
+    }
+}
+
+void Adc::on_net(int channel, uint64_t cycle) {
+    if (channel == selected())
+        settle(cycle, an(channel).previous());
+}
+
+// GO with ADON=0 starts nothing and reads back 0; clearing GO or ADON
+// during a conversion aborts it (docs/decisions.md A3, A4).
+void Adc::write_adcon0(uint16_t, uint8_t old_value, uint8_t new_value) {
+    bus_.set(sfr::ADCON0, old_value);
+    settle(core_.now(), input());
+    bus_.set(sfr::ADCON0, new_value);
+    bool on = bus_.bit(sfr::ADCON0, b::ADCON0::ADON);
+    bool go = bus_.bit(sfr::ADCON0, b::ADCON0::GO);
+    if (!on)
+        bus_.set_bit(sfr::ADCON0, b::ADCON0::GO, false);
+    if (converting() && !(on && go))
+        core_.cancel(done_);
+    else if (!converting() && on && go)
+        start();
+}
+
+void Adc::write_adcon1(uint16_t, uint8_t, uint8_t) { porta_.set_analog_mask(porta_bits(pcfg().analog)); }
+
+// CHOLD is disconnected at the GO instant and its charge digitised against
+// the references as they are then; the result is held until the end.
+void Adc::start() {
+    uint64_t now = core_.now();
+    const Pcfg &p = pcfg();
+    double vref_plus = p.vref_plus_an3 ? an(3).voltage(now) : vdd_;
+    double vref_minus = p.vref_minus_an2 ? an(2).voltage(now) : vss_;
+    result_ = digitise(v_hold_, vref_plus, vref_minus);
+    ++conversions_;
+    if (tad_ps() < kMinTadPs)
+        ++tad_too_short_;
+    core_.schedule(done_, now + conversion_cycles());
+}
+
+// Code n for inputs from n to n+1 LSb, LSb = (VREF+ - VREF-)/1024
+// (docs/decisions.md A2).  References with no span read 0.
+uint16_t Adc::digitise(double volts, double vref_plus, double vref_minus) {
+    double span = vref_plus - vref_minus;
+    if (!(span > 0))
+        return 0;
+    double code = std::floor((volts - vref_minus) / span * 1024.0);
+    return static_cast<uint16_t>(std::clamp(code, 0.0, 1023.0));
+}
+
+void Adc::on_done(void *self, uint64_t when) {
+    auto *a = static_cast<Adc *>(self);
+    a->settled_at_ = when; // CHOLD was disconnected until now
+    uint16_t r = a->result_;
+    if (a->bus_.bit(sfr::ADCON1, b::ADCON1::ADFM)) {
+        a->bus_.set(sfr::ADRESH, static_cast<uint8_t>(r >> 8));
+        a->bus_.set(sfr::ADRESL, static_cast<uint8_t>(r));
+    } else {
+        a->bus_.set(sfr::ADRESH, static_cast<uint8_t>(r >> 2));
+        a->bus_.set(sfr::ADRESL, static_cast<uint8_t>((r & 0x03) << 6));
+    }
+    a->bus_.set_bit(sfr::ADCON0, b::ADCON0::GO, false);
+    a->irq_.raise(Irq::AD);
+}
+
+} // namespace pic18

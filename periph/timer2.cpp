@@ -1,0 +1,109 @@
+#include "timer2.h"
+
+#include "pic18/sfr_map.h"
+
+namespace pic18 {
+
+namespace b = pic18::bits;
+
+Timer2::Timer2(Core &core, SfrBus &bus, InterruptController &irq)
+    : core_(core), bus_(bus), irq_(irq), flag_(this, &Timer2::on_postscaler) {
+    bus_.define(this, {
+        {sfr::T2CON, 0x00, 0x7F, nullptr, wr<&Timer2::write_t2con>},
+        {sfr::PR2, 0xFF, 0xFF, nullptr, wr<&Timer2::write_pr2>},
+        {sfr::TMR2, 0x00, 0xFF, rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
+    });
+}
+
+bool Timer2::on() const { return bus_.bit(sfr::T2CON, b::T2CON::TMR2ON); }
+
+uint32_t Timer2::prescale() const {
+    static constexpr uint32_t kRatio[4] = {1, 4, 16, 16};
+    return kRatio[(bus_.get(sfr::T2CON) >> b::T2CON::T2CKPS) & 0x03];
+}
+
+uint32_t Timer2::postscale() const { return ((bus_.get(sfr::T2CON) >> b::T2CON::TOUTPS) & 0x0F) + 1u; }
+
+uint32_t Timer2::period() const { return bus_.get(sfr::PR2) + 1u; }
+
+// From TMR2 to the increment that follows TMR2 == PR2.  A TMR2 above PR2
+// (PR2 lowered under it) first counts up through FFh and wraps to 00h.
+uint64_t Timer2::increments_to_match() const {
+    return static_cast<uint8_t>(bus_.get(sfr::PR2) - counter_) + 1u;
+}
+
+void Timer2::advance(uint64_t to) {
+    if (to <= base_)
+        return;
+    if (on()) {
+        uint64_t total = prescaler_ + (to - base_);
+        prescaler_ = static_cast<uint32_t>(total % prescale());
+        add_increments(total / prescale());
+    }
+    base_ = to;
+}
+
+void Timer2::add_increments(uint64_t increments) {
+    uint64_t first = increments_to_match();
+    if (increments < first) {
+        counter_ = static_cast<uint8_t>(counter_ + increments);
+        return;
+    }
+    increments -= first;
+    uint64_t matches = 1 + increments / period();
+    counter_ = static_cast<uint8_t>(increments % period());
+    postscaler_ = static_cast<uint32_t>((postscaler_ + matches) % postscale());
+}
+
+uint8_t Timer2::count() {
+    advance(core_.now());
+    return counter_;
+}
+
+// The flag falls at the match reset that completes the postscaler's count.
+void Timer2::reschedule() {
+    if (!on()) {
+        core_.cancel(flag_);
+        return;
+    }
+    uint64_t increments = increments_to_match() + uint64_t(postscale() - 1 - postscaler_) * period();
+    core_.schedule(flag_, base_ + increments * prescale() - prescaler_);
+}
+
+void Timer2::on_postscaler(void *self, uint64_t when) {
+    auto *t = static_cast<Timer2 *>(self);
+    t->advance(when);
+    t->irq_.raise(Irq::TMR2);
+    t->reschedule();
+}
+
+uint8_t Timer2::read_tmr2(uint16_t) { return count(); }
+
+void Timer2::restart(uint8_t value) {
+    counter_ = value;
+    prescaler_ = 0;
+    postscaler_ = 0;
+    reschedule();
+}
+
+void Timer2::write_tmr2(uint16_t, uint8_t, uint8_t new_value) {
+    advance(core_.now());
+    restart(new_value);
+}
+
+void Timer2::write_t2con(uint16_t, uint8_t old_value, uint8_t new_value) {
+    bus_.set(sfr::T2CON, old_value);
+    advance(core_.now());
+    bus_.set(sfr::T2CON, new_value);
+    restart(counter_);
+}
+
+// Count up to now against the old period; the new one applies from here.
+void Timer2::write_pr2(uint16_t, uint8_t old_value, uint8_t new_value) {
+    bus_.set(sfr::PR2, old_value);
+    advance(core_.now());
+    bus_.set(sfr::PR2, new_value);
+    reschedule();
+}
+
+} // namespace pic18

@@ -1,0 +1,230 @@
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pic18;
+using namespace pic18::test;
+namespace b = pic18::bits;
+
+namespace {
+
+constexpr uint8_t kAdon = 0x01;
+constexpr uint8_t kGo = 0x04;
+constexpr uint8_t kRightJustified = 0x80; // ADFM
+constexpr uint8_t kFosc64 = 0x80;         // ADCS1:0 = 10 with ADCS2 = 1
+constexpr uint8_t kAdcs2 = 0x40;
+
+McuConfig at_fosc(double hz) { return McuConfig{"mcu0", hz, true}; }
+
+uint64_t flag_cycle(Mcu &m, uint64_t from, uint64_t to) {
+    for (uint64_t c = from; c <= to; ++c) {
+        m.run_until(c);
+        if (m.bus().bit(sfr::PIR1, b::PIR1::ADIF))
+            return c;
+    }
+    return kNever;
+}
+
+uint16_t result(Mcu &m) { return static_cast<uint16_t>(m.bus().read(sfr::ADRESH) << 8 | m.bus().read(sfr::ADRESL)); }
+
+// Convert AN<channel> at `go` with TAD = 64 Tosc, right-justified; the result.
+uint16_t convert_at(Mcu &m, uint64_t go, uint8_t channel = 0) {
+    uint8_t adcon0 = static_cast<uint8_t>(kFosc64 | channel << 3 | kAdon);
+    write_at(m, go, sfr::ADCON0, adcon0 | kGo);
+    m.run_until(go + m.adc().conversion_cycles());
+    EXPECT_FALSE(m.bus().bit(sfr::ADCON0, b::ADCON0::GO));
+    return result(m);
+}
+
+// A hold capacitor at v0 charging towards vin through rs for t cycles.
+double rc(double v0, double vin, double rs, double t_cycles, double tcy_s) {
+    double tau = Adc::kCHold * (Adc::kRic + Adc::kRss + rs);
+    return vin + (v0 - vin) * std::exp(-t_cycles * tcy_s / tau);
+}
+
+uint16_t code(double v) { return static_cast<uint16_t>(std::floor(v / 5.0 * 1024)); }
+
+} // namespace
+
+// GO to ADIF is 12 TAD: 3k Tcy for TAD = k Tosc, ceil(48 us / Tcy) for the
+// RC oscillator (TAD 4 us).  TADs under 1.6 us still convert and are counted.
+TEST(Adc, GoToAdifIsTwelveTadForEveryAdcsSetting) {
+    struct Setting {
+        uint8_t adcs; // ADCS2:ADCS1:ADCS0
+        unsigned tosc; // 0: RC
+    };
+    const Setting settings[] = {{0, 2}, {4, 4}, {1, 8}, {5, 16}, {2, 32}, {6, 64}, {3, 0}, {7, 0}};
+    for (double fosc : {40e6, 20e6, 4e6}) {
+        double tcy_s = 4 / fosc;
+        for (Setting s : settings) {
+            Mcu m(at_fosc(fosc));
+            m.bus().write(sfr::ADCON1, static_cast<uint8_t>((s.adcs & 4 ? kAdcs2 : 0) | kRightJustified));
+            uint8_t adcon0 = static_cast<uint8_t>((s.adcs & 3) << 6 | kAdon);
+            write_at(m, 10, sfr::ADCON0, adcon0);
+            write_at(m, 100, sfr::ADCON0, adcon0 | kGo);
+            uint64_t expected = s.tosc ? 3 * s.tosc : static_cast<uint64_t>(std::ceil(48e-6 / tcy_s - 1e-9));
+            EXPECT_EQ(m.adc().conversion_cycles(), expected);
+            EXPECT_EQ(flag_cycle(m, 100, 100 + expected + 2), 100 + expected)
+                << fosc / 1e6 << " MHz, ADCS " << int(s.adcs);
+            EXPECT_FALSE(m.bus().bit(sfr::ADCON0, b::ADCON0::GO));
+            double tad_s = s.tosc ? s.tosc * tcy_s / 4 : 4e-6;
+            EXPECT_EQ(m.adc().tad_too_short(), tad_s < 1.6e-6 - 1e-12 ? 1u : 0u)
+                << fosc / 1e6 << " MHz, ADCS " << int(s.adcs);
+        }
+    }
+}
+
+TEST(Adc, GoClearsAndAdifSetsInTheSameCycle) {
+    Mcu m(bare_config());
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    m.bus().write(sfr::ADCON1, kAdcs2);
+    write_at(m, 100, sfr::ADCON0, kFosc64 | kAdon | kGo);
+    EXPECT_TRUE(m.bus().bit(sfr::ADCON0, b::ADCON0::GO) && !m.bus().bit(sfr::PIR1, b::PIR1::ADIF));
+    m.run_until(100 + 191);
+    EXPECT_TRUE(m.bus().bit(sfr::ADCON0, b::ADCON0::GO) && !m.bus().bit(sfr::PIR1, b::PIR1::ADIF));
+    m.run_until(100 + 192);
+    EXPECT_TRUE(!m.bus().bit(sfr::ADCON0, b::ADCON0::GO) && m.bus().bit(sfr::PIR1, b::PIR1::ADIF));
+}
+
+TEST(Adc, SettledInputReadsItsCodeInBothJustifications) {
+    Mcu m(bare_config());
+    m.an(0).drive(0, 3.0, 1000); // 3.0 V: 614.4 LSb
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    EXPECT_EQ(convert_at(m, 2000), 614);
+    EXPECT_EQ(m.bus().read(sfr::ADRESH), 0x02);
+    EXPECT_EQ(m.bus().read(sfr::ADRESL), 0x66);
+    m.bus().write(sfr::ADCON1, kAdcs2); // left-justified
+    convert_at(m, 3000);
+    EXPECT_EQ(m.bus().read(sfr::ADRESH), 614 >> 2);
+    EXPECT_EQ(m.bus().read(sfr::ADRESL), (614 & 3) << 6);
+}
+
+TEST(Adc, ClearingGoAbortsAndKeepsThePreviousResult) {
+    Mcu m(bare_config());
+    m.an(0).drive(0, 3.0, 1000);
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    EXPECT_EQ(convert_at(m, 2000), 614);
+    m.bus().write(sfr::PIR1, 0);
+    m.an(0).drive(m.now(), 1.0, 1000);
+    write_at(m, 5000, sfr::ADCON0, kFosc64 | kAdon | kGo);
+    write_at(m, 5100, sfr::ADCON0, kFosc64 | kAdon); // abort halfway
+    m.run_until(6000);
+    EXPECT_FALSE(m.bus().bit(sfr::PIR1, b::PIR1::ADIF));
+    EXPECT_FALSE(m.adc().converting());
+    EXPECT_EQ(result(m), 614);
+    EXPECT_EQ(convert_at(m, 7000), code(1.0));
+}
+
+TEST(Adc, PreviousResultStaysUntilTheNewOneLands) {
+    Mcu m(bare_config());
+    m.an(0).drive(0, 3.0, 1000);
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    EXPECT_EQ(convert_at(m, 2000), 614);
+    m.an(0).drive(m.now(), 1.0, 1000);
+    write_at(m, 5000, sfr::ADCON0, kFosc64 | kAdon | kGo);
+    m.run_until(5000 + 191);
+    EXPECT_EQ(result(m), 614);
+    m.run_until(5000 + 192);
+    EXPECT_EQ(result(m), code(1.0));
+}
+
+TEST(Adc, GoWithTheConverterOffDoesNothing) {
+    Mcu m(bare_config());
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kGo);
+    EXPECT_FALSE(m.bus().bit(sfr::ADCON0, b::ADCON0::GO));
+    m.run_until(1000);
+    EXPECT_FALSE(m.bus().bit(sfr::PIR1, b::PIR1::ADIF));
+    EXPECT_EQ(m.adc().conversions(), 0u);
+}
+
+// PCFG: analog pins read 0 in PORTA; AN4 is RA5.
+TEST(Adc, PcfgChoosesAnalogPinsWhichReadZero) {
+    Mcu m(bare_config());
+    for (const char *pin : {"RA0", "RA1", "RA2", "RA3", "RA4", "RA5"})
+        m.pin(pin).drive_external(0, true);
+    EXPECT_EQ(m.bus().read(sfr::PORTA), 0x10) << "power-on PCFG=0000: AN0-AN4 analog";
+    m.bus().write(sfr::ADCON1, 0x06);
+    EXPECT_EQ(m.bus().read(sfr::PORTA), 0x3F) << "PCFG=011x: all digital";
+    m.bus().write(sfr::ADCON1, 0x0E);
+    EXPECT_EQ(m.bus().read(sfr::PORTA), 0x3E) << "PCFG=1110: AN0 only";
+    m.bus().write(sfr::ADCON1, 0x04);
+    EXPECT_EQ(m.bus().read(sfr::PORTA), 0x34) << "PCFG=0100: AN0, AN1, AN3";
+    m.bus().write(sfr::ADCON1, 0x0D);
+    EXPECT_EQ(m.bus().read(sfr::PORTA), 0x30) << "PCFG=1101: AN0-AN3";
+}
+
+TEST(Adc, ReferencesFromAn3AndAn2) {
+    Mcu m(bare_config());
+    m.an(0).drive(0, 2.0, 100);
+    m.an(3).drive(0, 3.0, 100); // VREF+
+    m.an(2).drive(0, 1.0, 100); // VREF-
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified | 0x08); // PCFG=1000: AN3/AN2 references
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    EXPECT_EQ(convert_at(m, 2000), 512);
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified | 0x01); // VREF+ = AN3, VREF- = VSS
+    EXPECT_EQ(convert_at(m, 3000), 682);                        // 2/3 of 1024
+    m.adc().set_supply(4.0, 0.0);
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified); // VDD/VSS
+    EXPECT_EQ(convert_at(m, 4000), 512);
+}
+
+// GO right after the input changed digitises the partial charge of CHOLD:
+// V = Vin + (Vprev - Vin) e^(-t/tau), tau = CHOLD (RIC + RSS + RS).
+TEST(Adc, EarlyGoReadsThePartialCharge) {
+    const double rs = 2500;
+    for (uint64_t t : {2u, 5u, 10u, 20u, 40u}) {
+        Mcu m(bare_config());
+        m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+        m.an(0).drive(0, 0.5, rs);
+        m.an(1).drive(0, 4.5, rs);
+        write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon); // settles on AN0
+        write_at(m, 5000, sfr::ADCON0, kFosc64 | 1 << 3 | kAdon); // to AN1
+        uint16_t got = convert_at(m, 5000 + t, 1);
+        double v0 = rc(0.0, 0.5, rs, 4990, 100e-9);
+        double expected = std::floor(rc(v0, 4.5, rs, static_cast<double>(t), 100e-9) / 5.0 * 1024);
+        EXPECT_NEAR(got, expected, 1.0) << t << " Tcy after the switch";
+        EXPECT_LT(got, code(4.5) - 5) << "not settled yet";
+    }
+    Mcu m(bare_config());
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    m.an(1).drive(0, 4.5, rs);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | 1 << 3 | kAdon);
+    EXPECT_EQ(convert_at(m, 10 + 129), code(4.5)) << "TACQ 12.86 us = 129 Tcy";
+}
+
+TEST(Adc, HoldCapacitorKeepsItsChargeWhileTheConverterIsOff) {
+    Mcu m(bare_config());
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    m.an(0).drive(0, 4.0, 1000);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    m.run_until(2000);
+    EXPECT_NEAR(m.adc().hold_voltage(), 4.0, 1e-9);
+    write_at(m, 2000, sfr::ADCON0, kFosc64);
+    m.an(0).drive(m.now(), 1.0, 1000);
+    m.run_until(100000);
+    EXPECT_NEAR(m.adc().hold_voltage(), 4.0, 1e-9);
+    // Setting ADON and GO in one write converts the charge left on CHOLD.
+    write_at(m, 100000, sfr::ADCON0, kFosc64 | kAdon | kGo);
+    m.run_until(100000 + 192);
+    EXPECT_EQ(result(m), code(4.0));
+}
+
+// A function-of-time input: after settling the capacitor lags a ramp by
+// tau, so it reads the ramp's value tau earlier.
+TEST(Adc, ContinuousInputIsFollowedWithTheRcLag) {
+    Mcu m(bare_config());
+    const double rs = 10000;
+    const double slope = 1e-4; // V per Tcy
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    m.an(0).drive(0, [=](uint64_t c) { return slope * static_cast<double>(c); }, rs);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    m.run_until(30000);
+    double tau_cycles = Adc::kCHold * (Adc::kRic + Adc::kRss + rs) / 100e-9;
+    EXPECT_NEAR(m.adc().hold_voltage(), slope * (30000 - tau_cycles), slope * 1.0);
+    EXPECT_NEAR(convert_at(m, 40000), std::floor(slope * (40000 - tau_cycles) / 5 * 1024), 1.0);
+}
