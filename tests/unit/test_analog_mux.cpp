@@ -1,0 +1,102 @@
+// The 4051-style multiplexer in front of an ADC input: selection from port
+// pins, break-before-make switching delays, and the hold capacitor's
+// partial charge when a conversion starts right after a switch.
+#include "analog_mux.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pic18;
+using namespace pic18::test;
+namespace b = pic18::bits;
+
+namespace {
+
+constexpr uint8_t kAdcon0 = 0x81; // TAD 64 Tosc (with ADCS2), AN0, ADON
+constexpr uint8_t kGo = 0x04;
+
+struct Board {
+    Mcu m{bare_config()};
+    // Selects A, B, C on RB0..RB2, INH on RB3; Z on AN0.
+    AnalogMux mux{m.core(), m.tcy_ps(), m.pin("RB0"), m.pin("RB1"), m.pin("RB2"), m.an(0), &m.pin("RB3")};
+    Board() {
+        m.bus().write(sfr::TRISB, 0xF0);
+        m.bus().write(sfr::ADCON1, 0xC0); // right-justified, ADCS2, all analog
+    }
+    void select(uint64_t cycle, uint8_t code) { write_at(m, cycle, sfr::LATB, code); }
+    uint16_t convert_at(uint64_t go) {
+        write_at(m, go, sfr::ADCON0, kAdcon0 | kGo);
+        m.run_until(go + m.adc().conversion_cycles());
+        return static_cast<uint16_t>(m.bus().read(sfr::ADRESH) << 8 | m.bus().read(sfr::ADRESL));
+    }
+};
+
+double tau_s(double rs, double ron) { return Adc::kCHold * (Adc::kRic + Adc::kRss + rs + ron); }
+
+} // namespace
+
+TEST(AnalogMux, SwitchingDelaysAtFortyMegahertz) {
+    Board bd;
+    EXPECT_EQ(bd.mux.t_off_cycles(), 2u); // 150 ns
+    EXPECT_EQ(bd.mux.t_on_cycles(), 3u);  // 250 ns
+}
+
+TEST(AnalogMux, SelectsFromPinsBreakBeforeMake) {
+    Board bd;
+    for (int y = 0; y < 8; ++y)
+        bd.mux.channel(y).drive(0, 0.5 * y, 1000);
+    EXPECT_EQ(bd.mux.connected(), 0);
+    EXPECT_DOUBLE_EQ(bd.m.an(0).voltage(0), 0.0);
+    EXPECT_DOUBLE_EQ(bd.m.an(0).resistance(), 1000 + bd.mux.on_ohms());
+    bd.select(100, 0x05); // C=1, B=0, A=1: Y5
+    bd.m.run_until(101);
+    EXPECT_EQ(bd.mux.connected(), 0);
+    bd.m.run_until(102);
+    EXPECT_EQ(bd.mux.connected(), AnalogMux::kNone);
+    EXPECT_TRUE(std::isinf(bd.m.an(0).resistance())) << "Z floats between the switches";
+    bd.m.run_until(103);
+    EXPECT_EQ(bd.mux.connected(), 5);
+    EXPECT_DOUBLE_EQ(bd.m.an(0).voltage(103), 2.5);
+    bd.mux.channel(5).drive(200, 1.25, 2000); // the connected channel passes through
+    EXPECT_DOUBLE_EQ(bd.m.an(0).voltage(200), 1.25);
+    EXPECT_DOUBLE_EQ(bd.m.an(0).resistance(), 2000 + bd.mux.on_ohms());
+    bd.select(300, 0x0D); // INH
+    bd.m.run_until(400);
+    EXPECT_EQ(bd.mux.connected(), AnalogMux::kNone);
+}
+
+TEST(AnalogMux, SelectChangedBackBeforeTheSwitchOpensKeepsTheChannel) {
+    Board bd;
+    bd.select(100, 0x01);
+    bd.select(101, 0x00);
+    bd.m.run_until(200);
+    EXPECT_EQ(bd.mux.connected(), 0);
+}
+
+// Right after the switch the hold capacitor has charged for only
+// (GO - close) Tcy and reads the RC formula; after the settling time it
+// reads the input.
+TEST(AnalogMux, ConversionRightAfterSwitchingReadsThePartialCharge) {
+    const double rs = 1000, v0 = 0.2, v1 = 4.0015; // v1: 819.5 LSb, mid-code
+    for (uint64_t wait : {3u, 4u, 6u, 10u, 20u}) {
+        Board bd;
+        bd.mux.channel(0).drive(0, v0, rs);
+        bd.mux.channel(1).drive(0, v1, rs);
+        write_at(bd.m, 10, sfr::ADCON0, kAdcon0); // tracks Y0 until the switch
+        bd.select(5000, 0x01);
+        uint16_t got = bd.convert_at(5000 + wait);
+        double charged = static_cast<double>(wait - bd.mux.t_on_cycles()) * 100e-9;
+        double v = v1 + (v0 - v1) * std::exp(-charged / tau_s(rs, bd.mux.on_ohms()));
+        EXPECT_NEAR(got, std::floor(v / 5 * 1024), 1.0) << "GO " << wait << " Tcy after the select write";
+    }
+    Board bd;
+    bd.mux.channel(0).drive(0, v0, rs);
+    bd.mux.channel(1).drive(0, v1, rs);
+    write_at(bd.m, 10, sfr::ADCON0, kAdcon0);
+    bd.select(5000, 0x01);
+    // Settled to well under 1/2 LSb: ln(2048 * 3.8 / 5) tau = 7.35 tau = 8.1 us; the half LSb left cannot cross a code edge from mid-code.
+    uint64_t settle = static_cast<uint64_t>(std::ceil(std::log(2048 * 3.8 / 5) * tau_s(rs, 100) / 100e-9));
+    EXPECT_EQ(bd.convert_at(5000 + bd.mux.t_on_cycles() + settle), std::floor(v1 / 5 * 1024));
+}
