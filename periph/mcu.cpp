@@ -48,10 +48,18 @@ void Mcu::rt_write(void *ctx, uint16_t addr, uint8_t value) { static_cast<Mcu *>
 void Mcu::rt_sync(void *ctx) { static_cast<Mcu *>(ctx)->core_.sync(); }
 
 // Whole iterations are skipped only if every SFR the loop reads keeps its
-// value until the next event; then skipping is exact.
+// value until the next event; then skipping is exact.  The check sits at the
+// top of the loop, before its exit test, so it must also be known that an
+// iteration with these values does not exit: only when the previous check
+// was this loop's, one iteration ago, with no sync between (same horizon).
 void Mcu::rt_spin(void *ctx, const pic18_spin_loop *loop) {
     auto *m = static_cast<Mcu *>(ctx);
     if (!m->config_.spin_fast_forward || loop->iter_cost == 0)
+        return;
+    uint64_t now = m->core_.now(), horizon = m->core_.horizon();
+    bool repeated = loop == m->spin_loop_ && now == m->spin_at_ + loop->iter_cost && horizon == m->spin_horizon_;
+    m->spin_loop_ = loop, m->spin_at_ = now, m->spin_horizon_ = horizon;
+    if (!repeated)
         return;
     for (uint32_t i = 0; i < loop->n_sfr_reads; ++i)
         if (!m->bus_.stable(loop->sfr_reads[i]))
@@ -59,6 +67,7 @@ void Mcu::rt_spin(void *ctx, const pic18_spin_loop *loop) {
     uint64_t before = m->core_.now();
     m->core_.skip_iterations(loop->iter_cost);
     m->spin_skipped_ += m->core_.now() - before;
+    m->spin_at_ = m->core_.now();
 }
 
 void Mcu::rt_fault(void *ctx, const char *message) {

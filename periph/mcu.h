@@ -91,6 +91,9 @@ private:
     bool main_returned_ = false;
     uint64_t main_returned_at_ = 0;
     uint64_t spin_skipped_ = 0;
+    // The last spin-loop check: which loop, at what cycle, under what horizon.
+    const pic18_spin_loop *spin_loop_ = nullptr;
+    uint64_t spin_at_ = 0, spin_horizon_ = 0;
 };
 
 } // namespace pic18

@@ -24,3 +24,13 @@ target_link_libraries(test_fil PRIVATE pic18periph GTest::gtest_main)
 target_compile_definitions(test_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_fil ${fil_firmware})
 gtest_discover_tests(test_fil PROPERTIES LABELS "fil;timing")
+
+# USART: echo through a pseudo-terminal, overrun, baud mismatch.
+fil_firmware(usart_echo usart_echo.c)
+fil_firmware(usart_overrun usart_overrun.c)
+fil_firmware(usart_tx_ready usart_tx_ready.c)
+add_executable(test_usart_fil test_usart_fil.cpp)
+target_link_libraries(test_usart_fil PRIVATE pic18periph GTest::gtest_main)
+target_compile_definitions(test_usart_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_usart_fil fil_usart_echo fil_usart_overrun fil_usart_tx_ready)
+gtest_discover_tests(test_usart_fil PROPERTIES LABELS "fil;timing")

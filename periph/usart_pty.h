@@ -1,0 +1,46 @@
+// A pseudo-terminal as the far end of the USART: any serial program
+// (minicom, screen, pyserial) opens its slave side.  Bytes it writes are
+// handed to the SerialLine, which sends them bit by bit at the line's baud;
+// bytes the line decodes from TX are written back to it.  The runner calls
+// exchange() at each lock-step window boundary, so a byte read from the host
+// enters simulated time at the boundary after it arrived (docs/decisions.md).
+#pragma once
+
+#include "serial_line.h"
+
+#include <string>
+#include <vector>
+
+namespace pic18 {
+
+class UsartPty : public ByteEndpoint {
+public:
+    static constexpr std::size_t kMaxPending = 64 * 1024;
+
+    // Opens a pty in raw mode; with `link`, also a symlink to its slave
+    // there (an existing symlink is replaced).  Throws std::runtime_error.
+    explicit UsartPty(std::string link = "");
+    ~UsartPty() override;
+    UsartPty(const UsartPty &) = delete;
+    UsartPty &operator=(const UsartPty &) = delete;
+
+    const std::string &slave_name() const { return slave_name_; }
+    const std::string &link() const { return link_; }
+
+    // Write what the line decoded, then send what the host wrote meanwhile.
+    void exchange(SerialLine &line);
+    void received(const SerialWord &w) override;
+    // Bytes the host did not take (its side full for kMaxPending bytes).
+    uint64_t dropped() const { return dropped_; }
+
+private:
+    void flush();
+
+    int master_ = -1;
+    int slave_ = -1; // kept open: the raw settings persist and the master never sees a hang-up
+    std::string slave_name_, link_;
+    std::vector<uint8_t> pending_;
+    uint64_t dropped_ = 0;
+};
+
+} // namespace pic18
