@@ -6,8 +6,11 @@
 #include <stddef.h>
 
 #define EXPORT __attribute__((visibility("default")))
+/* Exported but not preemptible: the pass references the clock directly
+ * (RIP-relative, no GOT load) on every cost segment. */
+#define EXPORT_DIRECT __attribute__((visibility("protected")))
 
-EXPORT struct pic18_clock __pic18_clock = {0, 0};
+EXPORT_DIRECT struct pic18_clock __pic18_clock = {0, 0};
 EXPORT const struct pic18_rt *__pic18_rt = NULL;
 EXPORT volatile uint8_t __pic18_sfr[PIC18_DATA_SIZE];
 

@@ -1,0 +1,385 @@
+#include "CostModel.h"
+
+#include "Patterns.h"
+#include "Runtime.h"
+
+#include "llvm/Analysis/ValueTracking.h"
+#include "llvm/IR/Constants.h"
+#include "llvm/IR/DataLayout.h"
+#include "llvm/IR/GetElementPtrTypeIterator.h"
+#include "llvm/IR/Instructions.h"
+#include "llvm/IR/IntrinsicInst.h"
+#include "llvm/Support/MathExtras.h"
+
+using namespace llvm;
+
+namespace pic18 {
+namespace {
+
+constexpr char GlueKind[] = "pic18.glue";
+
+unsigned scalarBits(Type *Ty) {
+    Ty = Ty->getScalarType();
+    if (Ty->isPointerTy())
+        return 16;
+    if (Ty->isFloatingPointTy())
+        return 32;
+    return Ty->isIntegerTy() ? Ty->getIntegerBitWidth() : 8;
+}
+
+uint64_t lanes(Type *Ty) {
+    if (auto *V = dyn_cast<FixedVectorType>(Ty))
+        return V->getNumElements();
+    return 1;
+}
+
+uint64_t constantArg(const CallBase &Call, unsigned Index) {
+    auto *C = dyn_cast<ConstantInt>(Call.getArgOperand(Index));
+    return C ? C->getZExtValue() : 0;
+}
+
+// Where a load or store goes, which decides its instructions: access-bank
+// MOVF/MOVWF, TBLRD for const data (XC8 keeps it in program memory), or an
+// FSR for anything reached through a pointer or a variable index.
+enum class Memory { Rom, Global, Local, Pointer };
+
+Memory classify(const Value *Ptr, const DataLayout &DL) {
+    APInt Offset(DL.getIndexTypeSizeInBits(Ptr->getType()), 0);
+    const Value *Base = Ptr->stripAndAccumulateConstantOffsets(DL, Offset, true);
+    if (auto *GV = dyn_cast<GlobalVariable>(Base))
+        return GV->isConstant() ? Memory::Rom : Memory::Global;
+    if (isa<AllocaInst>(Base))
+        return Memory::Local;
+    auto *GV = dyn_cast<GlobalVariable>(getUnderlyingObject(Ptr));
+    return GV && GV->isConstant() ? Memory::Rom : Memory::Pointer;
+}
+
+} // namespace
+
+void markGlue(Instruction &I) { I.setMetadata(GlueKind, MDNode::get(I.getContext(), {})); }
+
+uint64_t picBytes(Type *Ty) {
+    if (auto *S = dyn_cast<StructType>(Ty)) {
+        uint64_t Sum = 0;
+        for (Type *Element : S->elements())
+            Sum += picBytes(Element);
+        return Sum;
+    }
+    if (auto *A = dyn_cast<ArrayType>(Ty))
+        return A->getNumElements() * picBytes(A->getElementType());
+    if (!Ty->isIntOrIntVectorTy() && !Ty->isPtrOrPtrVectorTy() && !Ty->isFPOrFPVectorTy())
+        return 0;
+    return lanes(Ty) * ((scalarBits(Ty) + 7) / 8);
+}
+
+uint64_t CostModel::width(StringRef Op, Type *Ty, Growth G) const {
+    return lanes(Ty) * Table.byWidth(Op, scalarBits(Ty), G);
+}
+
+Cost CostModel::of(const Instruction &I) const {
+    if (I.hasMetadata(GlueKind))
+        return {};
+    if (auto *Call = dyn_cast<CallBase>(&I))
+        return call(*Call);
+    return {plain(I)};
+}
+
+uint64_t CostModel::plain(const Instruction &I) const {
+    Type *Ty = I.getType();
+    switch (I.getOpcode()) {
+    case Instruction::Add:
+    case Instruction::Sub: return width("add", Ty);
+    case Instruction::And:
+    case Instruction::Or:
+    case Instruction::Xor: return logic(cast<BinaryOperator>(I));
+    case Instruction::Shl:
+    case Instruction::LShr:
+    case Instruction::AShr: return shift(cast<BinaryOperator>(I));
+    case Instruction::Mul: return width("mul", Ty, Growth::Quadratic);
+    case Instruction::UDiv:
+    case Instruction::SDiv: return width("div", Ty, Growth::Quadratic);
+    case Instruction::URem:
+    case Instruction::SRem: return width("rem", Ty, Growth::Quadratic);
+    case Instruction::FAdd:
+    case Instruction::FSub: return lanes(Ty) * get("float.add");
+    case Instruction::FMul: return lanes(Ty) * get("float.mul");
+    case Instruction::FDiv:
+    case Instruction::FRem: return lanes(Ty) * get("float.div");
+    case Instruction::FNeg: return lanes(Ty) * get("float.neg");
+    case Instruction::FCmp: return lanes(I.getOperand(0)->getType()) * get("float.cmp");
+    case Instruction::ICmp: return compare(I);
+    case Instruction::FPToSI:
+    case Instruction::FPToUI: return lanes(Ty) * get("float.ftoi");
+    case Instruction::SIToFP:
+    case Instruction::UIToFP: return lanes(Ty) * get("float.itof");
+    case Instruction::ZExt: return extend(I, "ext.zero");
+    case Instruction::SExt: return extend(I, "ext.sign");
+    case Instruction::Select: return get("br.cond") + picBytes(Ty) * get("move.byte");
+    case Instruction::GetElementPtr: return gep(I);
+    case Instruction::Load: return ramRead(I);
+    case Instruction::Store: return ramWrite(I);
+    case Instruction::Br: return branch(I);
+    case Instruction::Switch: return switchCost(I);
+    case Instruction::IndirectBr: return get("br");
+    case Instruction::Ret: return ret(I);
+    default: return 0; // casts, phis, allocas, aggregates: no PIC18 code of their own
+    }
+}
+
+uint64_t CostModel::logic(const BinaryOperator &Op) const {
+    if (isBitTest(Op) || (isSingleBitOp(Op) && isInPlaceOp(Op)))
+        return 0; // part of a BTFSx or of a BSF/BCF/BTG
+    return width("logic", Op.getType());
+}
+
+// A constant shift is unrolled: whole bytes move, the rest shifts one bit
+// position at a time; a variable shift loops over about half the width.
+uint64_t CostModel::shift(const BinaryOperator &Op) const {
+    Type *Ty = Op.getType();
+    unsigned Bits = scalarBits(Ty);
+    if (auto *Amount = dyn_cast<ConstantInt>(Op.getOperand(1))) {
+        uint64_t N = std::min<uint64_t>(Amount->getZExtValue(), Bits);
+        uint64_t Moves = N >= 8 ? (Bits + 7) / 8 * get("move.byte") : 0;
+        return lanes(Ty) * (Table.byWidth("shift", Bits) * (N % 8) + Moves);
+    }
+    return lanes(Ty) * Table.byWidth("shift.var", Bits) * (Bits / 2);
+}
+
+uint64_t CostModel::compare(const Instruction &I) const {
+    const auto &Cmp = cast<ICmpInst>(I);
+    if (auto *And = dyn_cast<BinaryOperator>(Cmp.getOperand(0)); And && isBitTest(*And))
+        return isBitTestOfRead(*And) ? 0 : get("bit.test");
+    Type *Ty = Cmp.getOperand(0)->getType();
+    auto *Rhs = dyn_cast<Constant>(Cmp.getOperand(1));
+    if (Cmp.isEquality() && Rhs && Rhs->isNullValue())
+        return width("cmp.zero", Ty);
+    return width("cmp", Ty);
+}
+
+uint64_t CostModel::extend(const Instruction &I, StringRef Key) const {
+    uint64_t From = picBytes(I.getOperand(0)->getType()), To = picBytes(I.getType());
+    return To > From ? (To - From) * get(Key) : 0;
+}
+
+// Constant indices fold into the address; each variable one is a 16-bit add
+// of the index scaled by the element size.
+uint64_t CostModel::gep(const Instruction &I) const {
+    const auto &GEP = cast<GetElementPtrInst>(I);
+    uint64_t Sum = 0;
+    for (gep_type_iterator It = gep_type_begin(GEP), End = gep_type_end(GEP); It != End; ++It) {
+        if (isa<Constant>(It.getOperand()))
+            continue;
+        uint64_t Size = DL.getTypeAllocSize(It.getIndexedType()).getFixedSize();
+        uint64_t Scale = Size <= 1          ? 0
+                         : isPowerOf2_64(Size) ? Table.byWidth("shift", 16) * Log2_64(Size)
+                                               : Table.byWidth("mul", 16);
+        Sum += Table.byWidth("add", 16) + Scale;
+    }
+    return Sum;
+}
+
+// An unconditional branch to the next block in layout is a fall-through.
+uint64_t CostModel::branch(const Instruction &I) const {
+    const auto &Br = cast<BranchInst>(I);
+    if (Br.isConditional())
+        return get("br.cond");
+    return Br.getSuccessor(0) == I.getParent()->getNextNode() ? 0 : get("br");
+}
+
+// A compare chain: on average half the cases are tested before the match.
+uint64_t CostModel::switchCost(const Instruction &I) const {
+    const auto &SI = cast<SwitchInst>(I);
+    uint64_t Cases = SI.getNumCases();
+    uint64_t Bytes = picBytes(SI.getCondition()->getType());
+    return get("switch.base") + divideCeil(get("switch.case") * Bytes * (Cases ? Cases - 1 : 0), 2);
+}
+
+// RETURN itself is in "call"; interrupts end with their epilogue (RETFIE).
+uint64_t CostModel::ret(const Instruction &I) const {
+    StringRef Name = I.getFunction()->getName();
+    if (Name == names::IsrHigh)
+        return get("isr.high.epilogue");
+    if (Name == names::IsrLow)
+        return get("isr.low.epilogue");
+    if (Name == names::Main)
+        return 0;
+    Type *Ty = I.getFunction()->getReturnType();
+    return Ty->isVoidTy() ? 0 : picBytes(Ty) * get("ret.byte");
+}
+
+uint64_t CostModel::ramRead(const Instruction &I) const {
+    if (const Instruction *W = inPlaceWriteOf(I); W && isSingleBitOp(*inPlaceUpdate(*W)))
+        return get("bit.rmw");
+    const auto &L = cast<LoadInst>(I);
+    uint64_t Bytes = picBytes(L.getType());
+    switch (classify(L.getPointerOperand(), DL)) {
+    case Memory::Rom: return Bytes * get("load.rom");
+    case Memory::Global: return Bytes * get("load.global") + get("bank.select");
+    case Memory::Local: return Bytes * get("load.local");
+    case Memory::Pointer: return Bytes * get("load.ptr") + get("ptr.setup");
+    }
+    llvm_unreachable("memory class");
+}
+
+uint64_t CostModel::ramWrite(const Instruction &I) const {
+    if (inPlaceUpdate(I))
+        return 0; // the op wrote its result back (ADDWF f,F; BSF f,b)
+    const auto &S = cast<StoreInst>(I);
+    const Value *V = S.getValueOperand();
+    switch (classify(S.getPointerOperand(), DL)) {
+    case Memory::Rom:
+    case Memory::Global: return storedBytes(V, get("store.global")) + get("bank.select");
+    case Memory::Local: return storedBytes(V, get("store.local"));
+    case Memory::Pointer: return storedBytes(V, get("store.ptr")) + get("ptr.setup");
+    }
+    llvm_unreachable("memory class");
+}
+
+// A zero byte is one CLRF; any other constant byte needs a MOVLW first.
+uint64_t CostModel::storedBytes(const Value *V, uint64_t StoreCost) const {
+    uint64_t Bytes = picBytes(V->getType());
+    auto *C = dyn_cast<Constant>(V);
+    if (!C)
+        return Bytes * StoreCost;
+    uint64_t Zero = 0;
+    if (auto *CI = dyn_cast<ConstantInt>(C)) {
+        APInt Value = CI->getValue().zextOrTrunc(Bytes * 8);
+        for (uint64_t B = 0; B < Bytes; ++B)
+            Zero += Value.extractBitsAsZExtValue(8, B * 8) == 0;
+    } else if (C->isNullValue()) {
+        Zero = Bytes;
+    }
+    return Zero * get("store.zero") + (Bytes - Zero) * (StoreCost + get("imm.byte"));
+}
+
+uint64_t CostModel::sfrRead(const CallBase &Call) const {
+    if (const Instruction *W = inPlaceWriteOf(Call); W && isSingleBitOp(*inPlaceUpdate(*W)))
+        return get("bit.rmw");
+    uint64_t Indirect = isa<ConstantInt>(Call.getArgOperand(0)) ? 0 : get("ptr.setup");
+    return get("sfr.read") + Indirect;
+}
+
+uint64_t CostModel::sfrWrite(const CallBase &Call) const {
+    if (inPlaceUpdate(Call))
+        return 0;
+    uint64_t Indirect = isa<ConstantInt>(Call.getArgOperand(0)) ? 0 : get("ptr.setup");
+    return storedBytes(Call.getArgOperand(1), get("sfr.write")) + Indirect;
+}
+
+Cost CostModel::call(const CallBase &Call) const {
+    switch (classifyCall(Call)) {
+    case CallKind::SfrRead: return {sfrRead(Call)};
+    case CallKind::SfrWrite: return {sfrWrite(Call)};
+    case CallKind::DynLoad: return {constantArg(Call, 1) * get("load.ptr") + get("ptr.setup")};
+    case CallKind::DynStore: return {constantArg(Call, 2) * get("store.ptr") + get("ptr.setup")};
+    case CallKind::Nop:
+    case CallKind::Clrwdt: return {1};
+    case CallKind::Delay:
+        if (isa<ConstantInt>(Call.getArgOperand(0)))
+            return {constantArg(Call, 0)};
+        return {0, Call.getArgOperand(0), 1};
+    case CallKind::Runtime: return {};
+    case CallKind::Intrinsic: return intrinsic(cast<IntrinsicInst>(Call));
+    case CallKind::Other: return {otherCall(Call)};
+    }
+    llvm_unreachable("call kind");
+}
+
+// Setup + Length * PerByte, at run time when the length is not a constant.
+static Cost bulk(Value *Length, uint64_t Setup, uint64_t PerByte) {
+    if (auto *C = dyn_cast<ConstantInt>(Length))
+        return {Setup + C->getZExtValue() * PerByte};
+    return {Setup, Length, PerByte};
+}
+
+Cost CostModel::intrinsic(const IntrinsicInst &II) const {
+    Type *Ty = II.getType();
+    switch (II.getIntrinsicID()) {
+    case Intrinsic::memcpy:
+    case Intrinsic::memcpy_inline:
+    case Intrinsic::memmove: return bulk(II.getArgOperand(2), 2 * get("ptr.setup"), get("mem.copy.byte"));
+    case Intrinsic::memset: return bulk(II.getArgOperand(2), get("ptr.setup"), get("mem.set.byte"));
+    case Intrinsic::smax:
+    case Intrinsic::smin:
+    case Intrinsic::umax:
+    case Intrinsic::umin: return {width("cmp", Ty) + get("br.cond") + picBytes(Ty) * get("move.byte")};
+    case Intrinsic::abs: return {width("cmp", Ty) + get("br.cond") + width("add", Ty)};
+    case Intrinsic::fmuladd:
+    case Intrinsic::fma: return {lanes(Ty) * (get("float.mul") + get("float.add"))};
+    case Intrinsic::sadd_with_overflow:
+    case Intrinsic::uadd_with_overflow:
+    case Intrinsic::ssub_with_overflow:
+    case Intrinsic::usub_with_overflow: return {width("add", II.getArgOperand(0)->getType())};
+    case Intrinsic::smul_with_overflow:
+    case Intrinsic::umul_with_overflow: return {width("mul", II.getArgOperand(0)->getType(), Growth::Quadratic)};
+    default: break;
+    }
+    if (II.isAssumeLikeIntrinsic())
+        return {}; // debug info, lifetimes, assumptions: no code
+    // llvm.sqrt.f32 and friends are the math library's sqrtf...
+    StringRef Base = II.getCalledFunction()->getName().drop_front(5).split('.').first;
+    std::string Name = (Base + (Ty->getScalarType()->isFloatTy() ? "f" : "")).str();
+    if (Optional<uint64_t> Lib = library(Name))
+        return {*Lib};
+    return {otherCall(II)}; // ...anything else is costed as a library routine
+}
+
+// "lib.NAME"; a double function falls back to its float twin, as PIC18
+// compilers give double the float format.
+Optional<uint64_t> CostModel::library(StringRef Name) const {
+    if (Optional<uint64_t> Cost = Table.lookup(("lib." + Name).str()))
+        return Cost;
+    if (Name.endswith("f"))
+        return None;
+    return Table.lookup(("lib." + Name + "f").str());
+}
+
+Optional<uint64_t> CostModel::overrideOf(const Function &F) const {
+    return Table.lookup(("function." + F.getName()).str());
+}
+
+uint64_t CostModel::otherCall(const CallBase &Call) const {
+    if (const Function *F = Call.getCalledFunction()) {
+        if (Optional<uint64_t> N = overrideOf(*F))
+            return *N;
+        if (Optional<uint64_t> N = library(F->getName()))
+            return *N;
+    }
+    uint64_t ArgBytes = 0;
+    for (const Use &Arg : Call.args())
+        ArgBytes += picBytes(Arg->getType());
+    uint64_t Cycles = get("call") + ArgBytes * get("call.arg.byte");
+    return Call.isIndirectCall() ? Cycles + get("call.indirect") : Cycles;
+}
+
+uint64_t CostModel::entryCost(const Function &F) const {
+    if (F.getName() == names::IsrHigh)
+        return get("isr.high.prologue");
+    if (F.getName() == names::IsrLow)
+        return get("isr.low.prologue");
+    return 0;
+}
+
+// Library routines are leaf code that touches no SFR; everything else
+// (firmware in this or another file, indirect calls) may.
+bool CostModel::isFirmwareCall(const CallBase &Call) const {
+    if (classifyCall(Call) != CallKind::Other)
+        return false;
+    const Function *F = Call.getCalledFunction();
+    return !F || overrideOf(*F) || !library(F->getName());
+}
+
+bool CostModel::endsSegment(const Instruction &I) const {
+    auto *Call = dyn_cast<CallBase>(&I);
+    if (!Call)
+        return false;
+    switch (classifyCall(*Call)) {
+    case CallKind::SfrRead:
+    case CallKind::SfrWrite:
+    case CallKind::DynLoad:
+    case CallKind::DynStore: return true;
+    default: return isFirmwareCall(*Call);
+    }
+}
+
+} // namespace pic18
