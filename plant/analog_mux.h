@@ -15,10 +15,13 @@
 
 namespace pic18 {
 
+// Defaults: Nexperia 74HC4051 data sheet Rev. 9 (2017) at VCC = 4.5 V, VEE = 0
+// V: RON(peak) typical (Table 6), ton/toff Sn to Vos maximum over -40..125 C
+// (Table 9).  A slower part (a CD4051 at 5 V, or a low supply) is a spec.
 struct AnalogMuxSpec {
-    double on_ohms = 100;      // RON at VCC = 5 V
-    uint64_t t_off_ps = 150'000; // address change to the old switch open
-    uint64_t t_on_ps = 250'000;  // address change to the new switch closed
+    double on_ohms = 100;       // RON
+    uint64_t t_off_ps = 68'000; // select change to the old switch open
+    uint64_t t_on_ps = 83'000;  // select change to the new switch closed
 };
 
 class AnalogMux {

@@ -17,11 +17,15 @@ namespace {
 constexpr uint8_t kAdcon0 = 0x81; // TAD 64 Tosc (with ADCS2), AN0, ADON
 constexpr uint8_t kGo = 0x04;
 
+// A slow part, so that the break-before-make gap spans whole Tcy at 40 MHz.
+const AnalogMuxSpec kSlow{100, 150'000, 250'000};
+
 struct Board {
     Mcu m{bare_config()};
     // Selects A, B, C on RB0..RB2, INH on RB3; Z on AN0.
-    AnalogMux mux{m.core(), m.tcy_ps(), m.pin("RB0"), m.pin("RB1"), m.pin("RB2"), m.an(0), &m.pin("RB3")};
-    Board() {
+    AnalogMux mux;
+    explicit Board(AnalogMuxSpec spec = {})
+        : mux(m.core(), m.tcy_ps(), m.pin("RB0"), m.pin("RB1"), m.pin("RB2"), m.an(0), &m.pin("RB3"), spec) {
         m.bus().write(sfr::TRISB, 0xF0);
         m.bus().write(sfr::ADCON1, 0xC0); // right-justified, ADCS2, all analog
     }
@@ -37,14 +41,28 @@ double tau_s(double rs, double ron) { return Adc::kCHold * (Adc::kRic + Adc::kRs
 
 } // namespace
 
-TEST(AnalogMux, SwitchingDelaysAtFortyMegahertz) {
+TEST(AnalogMux, SwitchingDelaysRoundUpToWholeTcy) {
     Board bd;
-    EXPECT_EQ(bd.mux.t_off_cycles(), 2u); // 150 ns
-    EXPECT_EQ(bd.mux.t_on_cycles(), 3u);  // 250 ns
+    EXPECT_EQ(bd.mux.t_off_cycles(), 1u); // 68 ns
+    EXPECT_EQ(bd.mux.t_on_cycles(), 1u);  // 83 ns
+    Board slow(kSlow);
+    EXPECT_EQ(slow.mux.t_off_cycles(), 2u); // 150 ns
+    EXPECT_EQ(slow.mux.t_on_cycles(), 3u);  // 250 ns
+}
+
+TEST(AnalogMux, DefaultPartSwitchesInOneTcy) {
+    Board bd;
+    bd.mux.channel(0).drive(0, 1.0, 1000);
+    bd.mux.channel(3).drive(0, 3.0, 1000);
+    bd.select(100, 0x03);
+    EXPECT_EQ(bd.mux.connected(), 0);
+    bd.m.run_until(101);
+    EXPECT_EQ(bd.mux.connected(), 3);
+    EXPECT_DOUBLE_EQ(bd.m.an(0).voltage(101), 3.0);
 }
 
 TEST(AnalogMux, SelectsFromPinsBreakBeforeMake) {
-    Board bd;
+    Board bd(kSlow);
     for (int y = 0; y < 8; ++y)
         bd.mux.channel(y).drive(0, 0.5 * y, 1000);
     EXPECT_EQ(bd.mux.connected(), 0);
@@ -68,7 +86,7 @@ TEST(AnalogMux, SelectsFromPinsBreakBeforeMake) {
 }
 
 TEST(AnalogMux, SelectChangedBackBeforeTheSwitchOpensKeepsTheChannel) {
-    Board bd;
+    Board bd(kSlow);
     bd.select(100, 0x01);
     bd.select(101, 0x00);
     bd.m.run_until(200);
@@ -81,7 +99,7 @@ TEST(AnalogMux, SelectChangedBackBeforeTheSwitchOpensKeepsTheChannel) {
 TEST(AnalogMux, ConversionRightAfterSwitchingReadsThePartialCharge) {
     const double rs = 1000, v0 = 0.2, v1 = 4.0015; // v1: 819.5 LSb, mid-code
     for (uint64_t wait : {3u, 4u, 6u, 10u, 20u}) {
-        Board bd;
+        Board bd(kSlow);
         bd.mux.channel(0).drive(0, v0, rs);
         bd.mux.channel(1).drive(0, v1, rs);
         write_at(bd.m, 10, sfr::ADCON0, kAdcon0); // tracks Y0 until the switch
