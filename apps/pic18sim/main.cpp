@@ -3,17 +3,51 @@
 #include "recorder.h"
 #include "summary.h"
 #include "system.h"
+#include "usart_pty.h"
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 using namespace pic18;
 
 namespace {
 
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+void request_stop(int) { g_stop_requested = 1; }
+
+// SIGINT/SIGTERM end the run at the next window boundary, with its outputs.
+void stop_on_signals() {
+    struct sigaction sa {};
+    sa.sa_handler = request_stop;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+// mcu0's USART wired to a pseudo-terminal through a bit-level far end.
+struct PtyLink {
+    std::unique_ptr<UsartPty> pty;
+    std::unique_ptr<SerialLine> line;
+};
+
+PtyLink attach_pty(System &sys, const RunnerOptions &o) {
+    PtyLink link;
+    if (!o.usart_pty)
+        return link;
+    link.pty = std::make_unique<UsartPty>(o.usart_pty_link);
+    link.line = std::make_unique<SerialLine>(*sys.mcus().front(), *link.pty, SerialLineConfig{o.usart_baud.value_or(0), 8});
+    std::cerr << "pic18sim: " << sys.mcus().front()->name() << " USART on " << link.pty->slave_name()
+              << (o.usart_pty_link.empty() ? "" : " (" + o.usart_pty_link + ")") << std::endl;
+    return link;
+}
+
 uint64_t run_length(const RunnerOptions &o) {
+    if (!o.cycles && !o.seconds)
+        return kNever; // --usart-pty: until a signal
     if (o.cycles)
         return *o.cycles;
     double cycles = std::llround(*o.seconds * o.fosc_hz / 4.0);
@@ -50,13 +84,31 @@ int run(const RunnerOptions &o) {
         sys.add(c, FirmwareImage::load(o.firmware[i]));
     }
     auto recorders = attach_recorders(sys, o);
-    uint64_t cycles = run_length(o);
+    PtyLink link = attach_pty(sys, o);
+    uint64_t end = run_length(o);
+    double pace = o.pace.value_or(o.usart_pty ? 1.0 : 0.0);
+    double tcy_s = static_cast<double>(sys.mcus().front()->tcy_ps()) * 1e-12;
+    stop_on_signals();
     auto t0 = std::chrono::steady_clock::now();
-    sys.run_until(cycles);
+    // Window by window: bytes from the host enter at a boundary, and the
+    // paced run sleeps there until the wall clock catches up.
+    while (sys.now() < end && !g_stop_requested) {
+        uint64_t next = std::min(end, sys.now() + System::kDefaultWindow);
+        sys.run_until(next);
+        if (link.pty)
+            link.pty->exchange(*link.line);
+        if (pace > 0)
+            std::this_thread::sleep_until(t0 + std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace));
+    }
+    uint64_t cycles = sys.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o.vcd_path.empty())
         write_trace(o.vcd_path, sys, recorders, cycles);
     RunFigures fig{cycles, std::max(wall, 1e-9)};
+    if (link.pty)
+        fig.far_end = FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(),
+                                    link.pty->dropped()};
+    fig.stopped_by_signal = g_stop_requested != 0;
     if (o.json)
         print_json_summary(std::cout, sys, fig);
     else

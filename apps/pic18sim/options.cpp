@@ -26,6 +26,24 @@ double parse_positive(const std::string &opt, const std::string &v) {
     return d;
 }
 
+double parse_pace(const std::string &v) {
+    errno = 0;
+    char *end = nullptr;
+    double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end || errno || !(d >= 0) || !std::isfinite(d))
+        throw UsageError("--pace wants a number >= 0 (1 = real time, 0 = as fast as possible), not '" + v + "'");
+    return d;
+}
+
+// --usart-pty takes an optional PATH: the next argument, unless it is an
+// option or a firmware file.
+bool is_pty_link(const std::vector<std::string> &args, std::size_t i) {
+    if (i >= args.size())
+        return false;
+    const std::string &v = args[i];
+    return !v.empty() && v[0] != '-' && !(v.size() > 3 && v.compare(v.size() - 3, 3, ".so") == 0);
+}
+
 std::vector<std::string> split_commas(const std::string &v) {
     std::vector<std::string> out;
     std::size_t start = 0;
@@ -46,8 +64,16 @@ void check(const RunnerOptions &o) {
         return;
     if (o.firmware.empty())
         throw UsageError("no firmware given (see --help)");
-    if (o.cycles.has_value() == o.seconds.has_value())
+    if (o.cycles && o.seconds)
+        throw UsageError(o.usart_pty ? "give at most one of --cycles N and --seconds S"
+                                     : "give exactly one of --cycles N and --seconds S");
+    if (!o.cycles && !o.seconds && !o.usart_pty)
         throw UsageError("give exactly one of --cycles N and --seconds S");
+    if (o.usart_baud && !o.usart_pty)
+        throw UsageError("--usart-baud B needs --usart-pty");
+    if (o.usart_baud && *o.usart_baud > o.fosc_hz / 16)
+        throw UsageError("--usart-baud wants at most Fosc/16 (" + std::to_string(static_cast<long long>(o.fosc_hz / 16)) +
+                         " at this --fosc), not " + std::to_string(static_cast<long long>(*o.usart_baud)));
     if (o.vcd_path.empty() != o.trace_pins.empty())
         throw UsageError("--vcd FILE and --trace PINS go together");
 }
@@ -79,6 +105,14 @@ RunnerOptions parse_options(const std::vector<std::string> &args) {
             o.json = true;
         else if (a == "--no-spin-ff")
             o.spin_fast_forward = false;
+        else if (a == "--usart-pty") {
+            o.usart_pty = true;
+            if (is_pty_link(args, i + 1))
+                o.usart_pty_link = args[++i];
+        } else if (a == "--usart-baud")
+            o.usart_baud = parse_positive(a, value());
+        else if (a == "--pace")
+            o.pace = parse_pace(value());
         else if (a.size() > 1 && a[0] == '-')
             throw UsageError("unknown option '" + a + "' (see --help)");
         else
@@ -90,6 +124,7 @@ RunnerOptions parse_options(const std::vector<std::string> &args) {
 
 const char *usage_text() {
     return R"(usage: pic18sim FIRMWARE.so [FIRMWARE2.so ...] (--cycles N | --seconds S) [options]
+       pic18sim FIRMWARE.so --usart-pty [PATH] [--cycles N | --seconds S] [options]
 
 Runs one simulated PIC18F258 per firmware file (built with pic18-cc), all on
 one timeline, and prints a summary: simulated and wall time, simulated cycles
@@ -106,6 +141,16 @@ per second, per-ISR statistics and lost interrupts.
   --json           print the summary as one JSON object (keys: docs/runner.md)
   --no-spin-ff     do not fast-forward side-effect-free spin loops (slower;
                    results are identical)
+  --usart-pty [PATH]
+                   connect mcu0's USART (RC6 TX, RC7 RX) to a new pseudo-
+                   terminal, print its name on stderr, and with PATH make a
+                   symlink to it there; without --cycles/--seconds the run
+                   lasts until SIGINT/SIGTERM
+  --usart-baud B   the far end's baud rate (default: the firmware's own rate,
+                   exactly); a mismatch acts as on a real line
+  --pace FACTOR    keep simulated time at FACTOR x wall-clock time (1 = real
+                   time, the default with --usart-pty; 0 = as fast as possible,
+                   the default otherwise)
   -h, --help       this text
 
 Exit status: 0 on success, 1 on a firmware fault or a bad firmware file,

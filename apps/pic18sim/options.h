@@ -23,6 +23,10 @@ struct RunnerOptions {
     std::vector<std::string> trace_pins;
     bool json = false;
     bool spin_fast_forward = true;
+    bool usart_pty = false;            // attach mcu0's USART to a pseudo-terminal
+    std::string usart_pty_link;        // and make this symlink to it
+    std::optional<double> usart_baud;  // the far end's baud; unset: the firmware's own rate
+    std::optional<double> pace;        // simulated seconds per wall second; 0: unpaced
     bool help = false;
 };
 

@@ -63,11 +63,43 @@ void text_lost(std::ostream &out, Mcu &m) {
     out << "  lost interrupts:" << (lost.empty() ? " none" : lost) << "\n";
 }
 
+void text_usart(std::ostream &out, Mcu &m) {
+    const UsartStats &u = m.usart().stats();
+    if (u.sent || u.received || u.framing_errors || u.overruns)
+        out << "  USART: sent " << u.sent << ", received " << u.received << ", framing errors " << u.framing_errors
+            << ", overruns " << u.overruns << "\n";
+}
+
+void text_far_end(std::ostream &out, const FarEndFigures &f) {
+    out << "USART pty " << f.pty << " ("
+        << (f.baud > 0 ? fmt("%.0f Bd", f.baud) : std::string("at the firmware's rate")) << "): host sent "
+        << f.line.sent << ", host received " << f.line.received << " (framing errors " << f.line.framing_errors
+        << ", not taken by the host " << f.dropped << ")\n";
+}
+
+std::string json_usart(Mcu &m) {
+    const UsartStats &u = m.usart().stats();
+    return ",\"usart\":{\"sent\":" + std::to_string(u.sent) + ",\"received\":" + std::to_string(u.received) +
+           ",\"framing_errors\":" + std::to_string(u.framing_errors) + ",\"overruns\":" + std::to_string(u.overruns) +
+           "}";
+}
+
+std::string json_far_end(const std::optional<FarEndFigures> &f) {
+    if (!f)
+        return ",\"usart_pty\":null";
+    return ",\"usart_pty\":{\"path\":" + quoted(f->pty) + ",\"baud\":" +
+           (f->baud > 0 ? fmt("%.0f", f->baud) : std::string("null")) + ",\"host_sent\":" +
+           std::to_string(f->line.sent) + ",\"host_received\":" + std::to_string(f->line.received) +
+           ",\"host_framing_errors\":" + std::to_string(f->line.framing_errors) +
+           ",\"dropped\":" + std::to_string(f->dropped) + "}";
+}
+
 void text_mcu(std::ostream &out, Mcu &m, const RunFigures &run) {
     out << m.name() << "  firmware " << m.firmware()->image().path() << " (cost profile "
         << m.firmware()->info().profile << ")\n";
     text_isrs(out, m);
     text_lost(out, m);
+    text_usart(out, m);
     out << "  spin fast-forward skipped " << m.spin_skipped_cycles() << " cycles ("
         << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(run.cycles))
         << "% of the run)\n";
@@ -90,6 +122,10 @@ void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
     out << "wall time " << fmt("%.3f", run.wall_seconds) << " s: "
         << fmt("%.1f", total_cycles / run.wall_seconds / 1e6) << " M simulated cycles/s, real-time factor "
         << fmt("%.2f", sim_s / run.wall_seconds) << "\n";
+    if (run.stopped_by_signal)
+        out << "stopped by a signal after " << run.cycles << " cycles\n";
+    if (run.far_end)
+        text_far_end(out, *run.far_end);
     for (auto &m : mcus)
         text_mcu(out, *m, run);
 }
@@ -101,7 +137,9 @@ void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
         << ",\"simulated_seconds\":" << fmt("%.9f", sim_s) << ",\"wall_seconds\":" << fmt("%.6f", run.wall_seconds)
         << ",\"cycles_per_second\":"
         << fmt("%.0f", static_cast<double>(run.cycles) * mcus.size() / run.wall_seconds)
-        << ",\"real_time_factor\":" << fmt("%.4f", sim_s / run.wall_seconds) << ",\"mcus\":[";
+        << ",\"real_time_factor\":" << fmt("%.4f", sim_s / run.wall_seconds)
+        << ",\"stopped_by_signal\":" << (run.stopped_by_signal ? "true" : "false") << json_far_end(run.far_end)
+        << ",\"mcus\":[";
     for (std::size_t i = 0; i < mcus.size(); ++i) {
         Mcu &m = *mcus[i];
         out << (i ? "," : "") << "{\"name\":" << quoted(m.name()) << ",\"firmware\":"
@@ -121,7 +159,7 @@ void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
                 out << (first ? "" : ",") << quoted(InterruptController::name(static_cast<Irq>(k))) << ":" << n;
                 first = false;
             }
-        out << "},\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
+        out << "}" << json_usart(m) << ",\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
             << (m.main_returned() ? std::to_string(m.main_returned_at()) : "null") << ",\"unimplemented_sfr\":{";
         first = true;
         for (const auto &[addr, n] : m.bus().unimplemented_accesses()) {

@@ -1,15 +1,28 @@
 // What a run of the pic18sim runner reports, as text for people and as JSON.
 #pragma once
 
+#include "serial_line.h"
 #include "system.h"
 
+#include <optional>
 #include <ostream>
+#include <string>
 
 namespace pic18 {
+
+// The far end of mcu0's USART when it is a pseudo-terminal (--usart-pty).
+struct FarEndFigures {
+    std::string pty;
+    double baud; // 0: the firmware's own rate
+    SerialLineStats line;
+    uint64_t dropped; // bytes the host did not take
+};
 
 struct RunFigures {
     uint64_t cycles;     // per MCU
     double wall_seconds; // host time spent running
+    std::optional<FarEndFigures> far_end = std::nullopt;
+    bool stopped_by_signal = false;
 };
 
 void print_text_summary(std::ostream &out, System &sys, const RunFigures &run);

@@ -32,3 +32,18 @@ cli_test(spin_ff_identical_poll spin-ff ${sim} ${fil}/fil_t0_poll.so)
 cli_test(two_runs_identical deterministic ${sim} ${fil}/fil_priorities.so)
 set_tests_properties(cli_spin_ff_identical_toggle cli_spin_ff_identical_poll cli_two_runs_identical
   PROPERTIES LABELS "cli;timing")
+
+# USART options and the pseudo-terminal (tests/cli/usart_pty_check.py).
+cli_test(usart_baud_zero error ${sim} 2 "--usart-baud wants a positive number, not '0'"
+          ${fil}/fil_usart_echo.so --usart-pty --usart-baud 0)
+cli_test(usart_baud_too_fast error ${sim} 2 "--usart-baud wants at most Fosc/16"
+          ${fil}/fil_usart_echo.so --usart-pty --usart-baud 3e6)
+cli_test(usart_baud_without_pty error ${sim} 2 "--usart-baud B needs --usart-pty"
+          ${fil}/fil_usart_echo.so --cycles 10 --usart-baud 9600)
+cli_test(pace_negative error ${sim} 2 "--pace wants a number >= 0" ${fil}/fil_usart_echo.so --usart-pty --pace -1)
+cli_test(pty_both_durations error ${sim} 2 "at most one of --cycles N and --seconds S"
+          ${fil}/fil_usart_echo.so --usart-pty --cycles 10 --seconds 1)
+set(pty_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/usart_pty_check.py)
+add_test(NAME cli_usart_pty_echo_paced COMMAND ${pty_check} timed ${sim} ${fil}/fil_usart_echo.so)
+add_test(NAME cli_usart_pty_echo_sigint COMMAND ${pty_check} signal ${sim} ${fil}/fil_usart_echo.so)
+set_tests_properties(cli_usart_pty_echo_paced cli_usart_pty_echo_sigint PROPERTIES LABELS cli TIMEOUT 60)

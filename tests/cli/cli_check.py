@@ -86,7 +86,8 @@ def help_lists_options(sim):
     r = run([sim, "--help"])
     if r.returncode != 0 or r.stderr:
         fail(f"--help: exit {r.returncode}, stderr {r.stderr!r}")
-    for opt in ("--cycles", "--seconds", "--fosc", "--vcd", "--trace", "--json", "--no-spin-ff", "--help"):
+    for opt in ("--cycles", "--seconds", "--fosc", "--vcd", "--trace", "--json", "--no-spin-ff", "--help",
+                "--usart-pty", "--usart-baud", "--pace"):
         if opt not in r.stdout:
             fail(f"--help does not mention {opt}")
     print("ok: --help lists every option")
