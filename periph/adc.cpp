@@ -18,7 +18,7 @@ uint8_t porta_bits(uint8_t analog) { return static_cast<uint8_t>((analog & 0x0F)
 
 } // namespace
 
-// PCFG3:0, fact sheet 5.3 (docs/decisions.md A5); the F258 has AN0..AN4.
+// PCFG3:0, fact sheet 5.3 (docs/decisions.md A7); the F258 has AN0..AN4.
 const std::array<Adc::Pcfg, 16> Adc::kPcfg = {{
     {0x1F, false, false}, {0x1F, true, false}, {0x1F, false, false}, {0x1F, true, false},
     {0x0B, false, false}, {0x0B, true, false}, {0x00, false, false}, {0x00, false, false},
@@ -120,7 +120,7 @@ void Adc::on_net(int channel, uint64_t cycle) {
 }
 
 // GO with ADON=0 starts nothing and reads back 0; clearing GO or ADON
-// during a conversion aborts it (docs/decisions.md A3, A4).
+// during a conversion aborts it (docs/decisions.md A4).
 void Adc::write_adcon0(uint16_t, uint8_t old_value, uint8_t new_value) {
     bus_.set(sfr::ADCON0, old_value);
     settle(core_.now(), input());

@@ -4,7 +4,7 @@
 // The output presents the selected channel's voltage behind its source
 // resistance plus the switch's on-resistance.  Switching is break-before-
 // make: after a select change the old channel opens t_off later (the output
-// floats) and the new one closes t_on later (docs/decisions.md A8).
+// floats) and the new one closes t_on later (docs/decisions.md X1, X2).
 #pragma once
 
 #include "analog.h"
