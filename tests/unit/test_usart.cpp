@@ -262,3 +262,27 @@ TEST(Usart, SynchronousModeIsAClearError) {
     write_at(m, 10, sfr::TXSTA, 1u << b::TXSTA::SYNC);
     EXPECT_THROW(m.run_until(20), SimError);
 }
+
+// ADDEN in 9-bit mode: only address words (bit 8 set) reach RCREG.
+TEST(Usart, AddressDetectKeepsOnlyAddressWords) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out, SerialLineConfig{0, 9});
+    setup(m, 21, kBrgh, kSpen | kCren | (1u << b::RCSTA::RX9) | (1u << b::RCSTA::ADDEN));
+    line.send(0x042); // data: dropped
+    line.send(0x1A0); // address
+    m.run_until(3000);
+    EXPECT_EQ(m.bus().read(sfr::RCREG), 0xA0);
+    EXPECT_FALSE(rcif(m));
+}
+
+TEST(Usart, ClearingTxenAbortsTheFrame) {
+    Mcu m(bare_config());
+    EdgeRecorder tx(m.pin("RC6"), "RC6");
+    setup(m, 21, kTxOn | kBrgh);
+    write_at(m, 100, sfr::TXREG, 0x00);
+    write_at(m, 300, sfr::TXSTA, kBrgh);
+    EXPECT_TRUE(trmt(m));
+    EXPECT_TRUE(m.pin("RC6").level()) << "the line returns to idle";
+    EXPECT_EQ(edge_times(tx), (std::vector<uint64_t>{101, 300}));
+}
