@@ -1,0 +1,6 @@
+#include "tiny.h"
+
+void main(void) {
+    LATB = 1;
+    Nop();
+}
