@@ -41,14 +41,13 @@ Function **slotFor(Interrupts &Found, Function &F, StringRef Priority) {
 
 void addInterrupt(Interrupts &Found, Function &F, StringRef Priority) {
     if (!F.getReturnType()->isVoidTy() || !F.arg_empty())
-        return reportError(F, "interrupt function " + F.getName() + " has parameters or a return value",
+        return reportError(F, "interrupt function with parameters or a return value",
                            "an ISR must be 'void f(void)'");
     Function **Slot = slotFor(Found, F, Priority);
     if (!Slot || *Slot == &F)
         return;
     if (*Slot) {
-        return reportError(F, "second " + (Slot == &Found.High ? Twine("high") : Twine("low")) +
-                                  "-priority interrupt function " + F.getName(),
+        return reportError(F, Twine("a second ") + (Slot == &Found.High ? "high" : "low") + "-priority interrupt",
                            "the PIC18 has one vector per priority; " + (*Slot)->getName() + " is already one");
     }
     *Slot = &F;
