@@ -1,0 +1,3 @@
+#include "tiny.h"
+
+void __attribute__((annotate("pic18.interrupt.low_priority"), used)) low(void) { LATB = 2; }
