@@ -71,29 +71,6 @@ InterruptController::InterruptController(Core &core, SfrBus &bus) : core_(core),
     build_groups();
 }
 
-void InterruptController::build_groups() {
-    for (const Source &s : kSources) {
-        int shift = s.enable_bit - s.flag_bit;
-        auto g = std::find_if(groups_.begin(), groups_.end(),
-                              [&](const Group &x) { return x.flag_reg == s.flag_reg && x.enable_reg == s.enable_reg; });
-        if (g == groups_.end())
-            g = groups_.insert(groups_.end(), Group{s.flag_reg, s.enable_reg, 0, shift});
-        else if (g->enable_shift != shift)
-            throw std::logic_error("interrupt sources of one register pair at different enable offsets");
-        g->flag_mask |= static_cast<uint8_t>(1u << s.flag_bit);
-    }
-}
-
-bool InterruptController::any_enabled_pending() const {
-    for (const Group &g : groups_) {
-        unsigned flags = bus_.get(g.flag_reg) & g.flag_mask;
-        unsigned shifted = g.enable_shift >= 0 ? flags << g.enable_shift : flags >> -g.enable_shift;
-        if (shifted & bus_.get(g.enable_reg))
-            return true;
-    }
-    return false;
-}
-
 const char *InterruptController::name(Irq source) { return kSources[static_cast<std::size_t>(source)].name; }
 
 bool InterruptController::flag(Irq source) const {
@@ -113,69 +90,86 @@ void InterruptController::raise(Irq source) {
 void InterruptController::clear(Irq source) {
     const Source &s = kSources[static_cast<std::size_t>(source)];
     bus_.set_bit(s.flag_reg, s.flag_bit, false);
+    evaluate();
 }
 
 void InterruptController::write_control(uint16_t, uint8_t, uint8_t) { evaluate(); }
 
-bool InterruptController::high_priority(const Source &s) const {
-    return !bus_.bit(sfr::RCON, b::RCON::IPEN) || s.priority_reg == 0 || bus_.bit(s.priority_reg, s.priority_bit);
+// Sources sharing flag, enable and priority registers are handled as bit
+// masks; every such set of registers keeps the enable and priority bit of a
+// source at one fixed offset from its flag bit, checked here.
+void InterruptController::build_groups() {
+    for (const Source &s : kSources) {
+        int enable_shift = s.enable_bit - s.flag_bit;
+        int priority_shift = s.priority_reg ? s.priority_bit - s.flag_bit : 0;
+        auto g = std::find_if(groups_.begin(), groups_.end(),
+                              [&](const Group &x) { return x.flag_reg == s.flag_reg && x.enable_reg == s.enable_reg; });
+        if (g == groups_.end())
+            g = groups_.insert(groups_.end(), Group{s.flag_reg, s.enable_reg, 0, 0, 0, s.peripheral, enable_shift, 0,
+                                                            bus_.cell(s.flag_reg), bus_.cell(s.enable_reg), nullptr});
+        if (g->enable_shift != enable_shift || g->peripheral != s.peripheral)
+            throw std::logic_error("interrupt sources of one flag register laid out differently");
+        uint8_t bit = static_cast<uint8_t>(1u << s.flag_bit);
+        g->flag_mask |= bit;
+        if (!s.priority_reg) {
+            g->always_high |= bit;
+        } else if (!g->priority_reg) {
+            g->priority_reg = s.priority_reg, g->priority_shift = priority_shift;
+            g->priorities = bus_.cell(s.priority_reg);
+        } else if (g->priority_reg != s.priority_reg || g->priority_shift != priority_shift) {
+            throw std::logic_error("interrupt priorities of one flag register laid out differently");
+        }
+    }
 }
 
-bool InterruptController::enabled_pending(const Source &s) const {
-    return bus_.bit(s.flag_reg, s.flag_bit) && bus_.bit(s.enable_reg, s.enable_bit);
-}
+namespace {
+unsigned align(unsigned reg_value, int shift) { return shift >= 0 ? reg_value >> shift : reg_value << -shift; }
+} // namespace
 
-bool InterruptController::wanted(Vector v) const {
+// What the registers ask for now: which vectors have a request (flag and
+// enable) and which would vector under the global enables.
+void InterruptController::refresh() {
     bool ipen = bus_.bit(sfr::RCON, b::RCON::IPEN);
     bool gieh = bus_.bit(sfr::INTCON, b::INTCON::GIEH);
     bool giel = bus_.bit(sfr::INTCON, b::INTCON::GIEL);
-    if (!gieh || (!ipen && v == Vector::Low))
-        return false;
-    for (const Source &s : kSources) {
-        if (!enabled_pending(s))
+    bool high = false, low = false, core_source = false, peripheral = false;
+    for (const Group &g : groups_) {
+        unsigned pending = *g.flags & g.flag_mask & align(*g.enables, g.enable_shift);
+        if (!pending)
             continue;
-        if (!ipen) {
-            if (!s.peripheral || giel) // GIEL is PEIE in compatibility mode
-                return true;
-        } else if (high_priority(s) == (v == Vector::High) && (v == Vector::High || giel)) {
-            return true;
-        }
+        unsigned priority = g.priorities ? align(*g.priorities, g.priority_shift) : 0;
+        unsigned high_bits = pending & (g.always_high | priority);
+        high |= high_bits != 0;
+        low |= (pending & ~high_bits) != 0;
+        (g.peripheral ? peripheral : core_source) = true;
     }
-    return false;
+    if (!ipen) {
+        requested_ = {high || low, false};
+        wanted_ = {gieh && (core_source || (giel && peripheral)), false}; // GIEL is PEIE here
+    } else {
+        requested_ = {high, low};
+        wanted_ = {gieh && high, gieh && giel && low};
+    }
 }
 
 // Called whenever a flag, an enable or a priority may have changed.  A
 // vector's request dates from the first cycle one of its sources had flag and
 // enable set, so time spent with GIE off, or in another ISR, counts as latency.
 void InterruptController::evaluate() {
-    if (!any_enabled_pending()) {
-        requested_at_ = {kNever, kNever};
-        return;
+    refresh();
+    for (int v = 0; v < 2; ++v) {
+        if (!requested_[v])
+            requested_at_[v] = kNever;
+        else if (requested_at_[v] == kNever)
+            requested_at_[v] = core_.now();
     }
-    for (Vector v : {Vector::High, Vector::Low}) {
-        auto &since = requested_at_[static_cast<int>(v)];
-        if (!requested(v))
-            since = kNever;
-        else if (since == kNever)
-            since = core_.now();
-        if (wanted(v))
-            core_.request_attention(core_.now());
-    }
-}
-
-bool InterruptController::requested(Vector v) const {
-    bool ipen = bus_.bit(sfr::RCON, b::RCON::IPEN);
-    for (const Source &s : kSources)
-        if (enabled_pending(s) && (!ipen ? v == Vector::High : high_priority(s) == (v == Vector::High)))
-            return true;
-    return false;
+    if (wanted_[0] || wanted_[1])
+        core_.request_attention(core_.now());
 }
 
 bool InterruptController::poll() {
-    if (!any_enabled_pending())
-        return false;
     for (Vector v : {Vector::High, Vector::Low}) {
-        if (wanted(v)) {
+        if (wanted_[static_cast<int>(v)]) {
             service(v);
             return true;
         }
@@ -192,9 +186,12 @@ void InterruptController::service(Vector v) {
         fault_ = std::string("interrupt taken on the ") + (v == Vector::High ? "high" : "low") +
                  "-priority vector, but the firmware has no such ISR";
         bus_.set_bit(sfr::INTCON, gie_bit, false);
+        refresh();
         return;
     }
     bus_.set_bit(sfr::INTCON, gie_bit, false);
+    // GIEH (GIE) off masks both vectors, GIEL only the low one.
+    wanted_ = v == Vector::High ? std::array<bool, 2>{false, false} : std::array<bool, 2>{wanted_[0], false};
     uint64_t requested = requested_at_[i];
     requested_at_[i] = kNever;
     core_.set_now(core_.now() + kLatency);

@@ -62,22 +62,18 @@ public:
 private:
     struct Source;
     static const std::array<Source, kIrqCount> kSources;
-    // Sources sharing a flag and an enable register, for a quick "anything
-    // pending?" on the hot path (most syncs have nothing to vector).
     struct Group {
-        uint16_t flag_reg, enable_reg;
-        uint8_t flag_mask;
-        int enable_shift; // enable bit = flag bit + shift, the same for the group
+        uint16_t flag_reg, enable_reg, priority_reg; // priority_reg 0: none in the group has one
+        uint8_t flag_mask, always_high;              // always_high: sources with no priority bit (INT0)
+        bool peripheral;
+        int enable_shift, priority_shift;            // register bit = flag bit + shift
+        const uint8_t *flags, *enables, *priorities; // the registers' values in the bus
     };
     std::vector<Group> groups_;
     void build_groups();
-    bool any_enabled_pending() const;
+    void refresh();
 
     void write_control(uint16_t addr, uint8_t old_value, uint8_t new_value);
-    bool wanted(Vector v) const;
-    bool requested(Vector v) const;
-    bool enabled_pending(const Source &s) const;
-    bool high_priority(const Source &s) const;
     void evaluate();
     void service(Vector v);
 
@@ -86,6 +82,8 @@ private:
     std::array<Isr, 2> isr_{};
     std::array<IsrStats, 2> stats_{};
     std::array<uint64_t, 2> requested_at_{kNever, kNever};
+    std::array<bool, 2> requested_{}; // by vector: a source has flag and enable set
+    std::array<bool, 2> wanted_{};    // ... and the global enables let it vector
     std::array<uint64_t, kIrqCount> lost_{};
     std::array<uint64_t, kIrqCount> raised_{};
     std::string fault_;

@@ -30,18 +30,25 @@ uint8_t Port::levels() const {
 uint8_t Port::read_port(uint16_t) { return levels() & ~analog_; }
 
 void Port::write_port(uint16_t, uint8_t, uint8_t new_value) {
+    uint8_t old_latch = latch();
     bus_.set(lat_addr_, new_value);
-    update_pins();
+    update_pins(static_cast<uint8_t>(old_latch ^ new_value));
 }
 
-void Port::write_latch(uint16_t, uint8_t, uint8_t) { update_pins(); }
+void Port::write_latch(uint16_t, uint8_t old_value, uint8_t new_value) {
+    update_pins(static_cast<uint8_t>(old_value ^ new_value));
+}
 
-void Port::write_tris(uint16_t, uint8_t, uint8_t) { update_pins(); }
+void Port::write_tris(uint16_t, uint8_t old_value, uint8_t new_value) {
+    update_pins(static_cast<uint8_t>(old_value ^ new_value));
+}
 
-void Port::update_pins() {
+// Only the pins whose latch or direction changed are driven again.
+void Port::update_pins(uint8_t changed) {
     uint8_t lat = latch(), tr = tris();
-    for (unsigned bit = 0; bit < 8; ++bit)
-        if (has_pin(bit))
+    changed &= mask_;
+    for (unsigned bit = 0; changed; ++bit, changed >>= 1)
+        if (changed & 1)
             pins_[bit].drive_output(core_.now(), !((tr >> bit) & 1), (lat >> bit) & 1);
 }
 

@@ -33,7 +33,7 @@ private:
     void write_port(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_latch(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_tris(uint16_t addr, uint8_t old_value, uint8_t new_value);
-    void update_pins();
+    void update_pins(uint8_t changed);
 
     Core &core_;
     SfrBus &bus_;

@@ -55,6 +55,8 @@ public:
     uint8_t get(uint16_t addr) const { return regs_[addr - kBase].value; }
     void set(uint16_t addr, uint8_t value) { regs_[addr - kBase].value = value; }
     void set_bit(uint16_t addr, unsigned bit, bool on);
+    // Where a register's value lives, for models that test it on hot paths.
+    const uint8_t *cell(uint16_t addr) const { return &regs_[addr - kBase].value; }
     bool bit(uint16_t addr, unsigned bit) const { return (get(addr) >> bit) & 1; }
 
     // Every firmware access, in order (tests and debugging; costs nothing when unset).
