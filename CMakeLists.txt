@@ -19,6 +19,8 @@ add_subdirectory(toolchain/gen)
 add_subdirectory(toolchain)
 # The MCU model: core, loader, peripherals, recorders.
 add_subdirectory(periph)
+# The CAN bus model (can/): nodes, arbitration, error confinement, faults, candump log.
+add_subdirectory(can)
 # External parts on the boards (analog multiplexer, ...).
 add_subdirectory(plant)
 add_subdirectory(firmware)

@@ -1,0 +1,356 @@
+#include "bus.h"
+
+#include "prng.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace can {
+
+namespace {
+template <class... F> struct Overload : F... { using F::operator()...; };
+template <class... F> Overload(F...) -> Overload<F...>;
+
+bool in_span(uint64_t t, uint64_t from, uint64_t to) { return from <= t && t < to; }
+} // namespace
+
+Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns) {
+    if (bit_ns == 0)
+        throw std::invalid_argument("CAN bit time must be positive");
+}
+
+int Bus::attach(Controller &c, NodeConfig config) {
+    uint64_t bit = config.bit_ns ? config.bit_ns : bit_ns_;
+    if (config.sample_permille == 0 || config.sample_permille >= 1000)
+        throw std::invalid_argument("CAN sample point must lie inside the bit");
+    int id = static_cast<int>(nodes_.size());
+    nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000);
+    published_.emplace_back();
+    return id;
+}
+
+void Bus::add_fault(const Fault &f) {
+    auto check_node = [&](int n) {
+        if (n != kAllNodes && (n < 0 || n >= static_cast<int>(nodes_.size())))
+            throw std::invalid_argument("CAN fault names node " + std::to_string(n) + ", which is not attached");
+    };
+    std::visit(Overload{
+                   [&](const BitFlipAt &x) { check_node(x.node); },
+                   [&](const BitFlipRate &x) { check_node(x.node); },
+                   [&](const Disconnect &x) {
+                       check_node(x.node);
+                       changes_.push_back(x.from);
+                       changes_.push_back(x.to);
+                   },
+                   [&](const NoAck &) {},
+                   [&](const Babble &x) {
+                       check_node(x.node);
+                       validate(x.frame);
+                       nodes_[x.node].request(x.from);
+                   },
+                   [&](const StuckDominant &x) {
+                       changes_.push_back(x.from);
+                       changes_.push_back(x.to);
+                   },
+               },
+               f);
+    faults_.push_back(f);
+    std::sort(changes_.begin(), changes_.end());
+}
+
+void Bus::frame_ready(int node, uint64_t when) { nodes_.at(node).request(std::max(when, now_)); }
+
+void Bus::report(Report r) {
+    r.seq = seq_++;
+    reports_.push(r);
+}
+
+std::optional<Frame> Bus::offer(int node, uint64_t when, bool &babble) {
+    for (const Fault &f : faults_)
+        if (const auto *b = std::get_if<Babble>(&f); b && b->node == node && in_span(when, b->from, b->to)) {
+            babble = true;
+            return b->frame;
+        }
+    babble = false;
+    std::optional<Frame> f = nodes_[node].controller()->next_frame(when);
+    if (f) {
+        validate(*f);
+        // What is not sent is zero, as receivers decode it.
+        for (int i = f->remote ? 0 : f->dlc; i < 8; ++i)
+            f->data[i] = 0;
+    }
+    return f;
+}
+
+bool Bus::ack_suppressed(uint64_t when) const {
+    for (const Fault &f : faults_)
+        if (const auto *n = std::get_if<NoAck>(&f); n && in_span(when, n->from, n->to))
+            return true;
+    return false;
+}
+
+bool Bus::first_delivery(uint64_t sof) {
+    if (sof == last_logged_sof_)
+        return false;
+    last_logged_sof_ = sof;
+    return true;
+}
+
+// --- time ---
+
+void Bus::advance_to(uint64_t t) {
+    if (t < now_)
+        return;
+    run(t);
+    release(t);
+    now_ = t;
+}
+
+uint64_t Bus::next_event_time() const {
+    uint64_t t = reports_.empty() ? kForever : reports_.top().when;
+    if (quiescent())
+        return std::min(t, quiet_until());
+    for (const Node &n : nodes_)
+        t = std::min(t, n.next_time());
+    return std::max(t, now_);
+}
+
+void Bus::run(uint64_t limit) {
+    for (;;) {
+        if (quiescent()) {
+            uint64_t target = quiet_until();
+            if (target > limit) {
+                if (limit != kForever)
+                    for (Node &n : nodes_)
+                        n.skip_idle_until(limit + 1);
+                return;
+            }
+            for (Node &n : nodes_)
+                n.skip_idle_until(target);
+        }
+        uint64_t t = next_change_after(engine_);
+        for (const Node &n : nodes_)
+            t = std::min(t, n.next_time());
+        if (t > limit || t == kForever)
+            return;
+        release(t);
+        step(t);
+        engine_ = std::max(engine_, t + 1); // a frame at once moves it further
+
+    }
+}
+
+void Bus::release(uint64_t t) {
+    while (!reports_.empty() && reports_.top().when <= t) {
+        Report r = reports_.top();
+        reports_.pop();
+        Controller *c = nodes_[r.node].controller();
+        switch (r.kind) {
+        case Report::Kind::ArbitrationLost:
+            if (r.to_controller)
+                c->on_arbitration_lost(r.when);
+            break;
+        case Report::Kind::Error:
+            if (r.to_controller)
+                c->on_error(r.when, r.error, r.transmitting);
+            break;
+        case Report::Kind::Transmitted:
+            if (r.to_controller)
+                c->on_transmitted(r.when, r.frame);
+            break;
+        case Report::Kind::Received: c->on_received(r.when, r.frame); break;
+        case Report::Kind::State:
+            published_[r.node] = r.counters;
+            c->on_state(r.when, r.counters);
+            break;
+        case Report::Kind::Counters: published_[r.node] = r.counters; break;
+        case Report::Kind::Log:
+            if (observer_)
+                observer_(r.when, r.frame);
+            break;
+        }
+    }
+}
+
+// One instant: cells begin, faults start or end, nodes synchronise to a
+// falling edge, then every node whose sample point it is samples.
+void Bus::step(uint64_t t) {
+    for (Node &n : nodes_)
+        if (n.sampled() && n.next_time() == t)
+            n.begin_cell();
+    apply_faults(t);
+    bool was = level_;
+    level_ = bus_level();
+    if (was && !level_)
+        for (Node &n : nodes_)
+            if (n.hard_syncs() && n.drive())
+                n.hard_sync(t);
+    level_ = bus_level();
+    bool sampled = false;
+    for (Node &n : nodes_)
+        if (!n.sampled() && n.sample_time() == t) {
+            n.sample(seen_by(n, t), *this);
+            ++stats_.samples;
+            sampled = true;
+        }
+    if (sampled && fast_)
+        frame_at_once(t);
+}
+
+// --- faults ---
+
+uint64_t Bus::next_change_after(uint64_t t) const {
+    auto it = std::lower_bound(changes_.begin(), changes_.end(), t);
+    return it == changes_.end() ? kForever : *it;
+}
+
+void Bus::apply_faults(uint64_t t) {
+    stuck_ = false;
+    for (const Fault &f : faults_) {
+        if (const auto *s = std::get_if<StuckDominant>(&f))
+            stuck_ = stuck_ || in_span(t, s->from, s->to);
+        if (const auto *d = std::get_if<Disconnect>(&f)) {
+            Node &n = nodes_[d->node];
+            if (t == d->from && n.connected())
+                n.disconnect();
+            else if (t == d->to && !n.connected())
+                n.reconnect();
+        }
+    }
+}
+
+bool Bus::bus_level() const {
+    if (stuck_)
+        return false;
+    for (const Node &n : nodes_)
+        if (n.connected() && !n.drive())
+            return false;
+    return true;
+}
+
+// A disconnected node reads only what it drives itself.
+bool Bus::seen_by(const Node &n, uint64_t t) const {
+    bool level = n.connected() ? level_ : n.drive();
+    if (n.in_traffic() && flipped(static_cast<int>(&n - nodes_.data()), t))
+        level = !level;
+    return level;
+}
+
+bool Bus::flipped(int node, uint64_t t) const {
+    for (const Fault &f : faults_) {
+        if (const auto *x = std::get_if<BitFlipAt>(&f)) {
+            if ((x->node == kAllNodes || x->node == node) && in_span(t, x->at, x->at + bit_ns_))
+                return true;
+        } else if (const auto *r = std::get_if<BitFlipRate>(&f)) {
+            if ((r->node == kAllNodes || r->node == node) && in_span(t, r->from, r->to) &&
+                draw(r->seed, t / bit_ns_, static_cast<uint64_t>(r->node)) < r->threshold)
+                return true;
+        }
+    }
+    return false;
+}
+
+// --- idle ---
+
+bool Bus::quiescent() const {
+    if (stuck_ || !level_)
+        return false;
+    for (const Node &n : nodes_) {
+        auto m = n.mode();
+        if (m != Node::Mode::Idle && m != Node::Mode::BusOff && m != Node::Mode::Integrating)
+            return false;
+        if (!n.drive())
+            return false;
+    }
+    return true;
+}
+
+// The first instant at which an idle bus has something to do: a node's
+// request, the end of a bus-off or an integration, a fault starting or ending.
+uint64_t Bus::quiet_until() const {
+    uint64_t t = next_change_after(engine_);
+    for (const Node &n : nodes_) {
+        uint64_t s0 = n.sampled() ? n.cell_start() + n.bit_ns() + (n.sample_time() - n.cell_start()) : n.sample_time();
+        if (uint64_t need = n.recessive_needed())
+            t = std::min(t, s0 + (need - 1) * n.bit_ns());
+        else if (n.wants())
+            t = std::min(t, n.wake_at() <= s0 ? s0 : s0 + (n.wake_at() - s0 + n.bit_ns() - 1) / n.bit_ns() * n.bit_ns());
+    }
+    return t;
+}
+
+// --- a clean frame at once ---
+
+// After the samples at t: if nodes start a frame at the next boundary, all
+// on the bus's bit time and in step, with nothing to disturb it, the frame's
+// whole outcome is known now.
+bool Bus::frame_at_once(uint64_t t) {
+    std::vector<int> starters;
+    for (const Node &n : nodes_) {
+        if (!n.connected() || n.bit_ns() != bit_ns_ || n.sample_time() != t || !n.sampled())
+            return false;
+        auto m = n.mode();
+        if (n.starting())
+            starters.push_back(static_cast<int>(&n - nodes_.data()));
+        else if (m != Node::Mode::Idle && m != Node::Mode::Suspend)
+            return false;
+    }
+    if (starters.empty() || nodes_.size() < 2 || stuck_)
+        return false;
+    auto levels_less = [&](int a, int b) {
+        const auto &x = nodes_[a].tx_bits(), &y = nodes_[b].tx_bits();
+        return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end(),
+                                            [](const Bit &p, const Bit &q) { return p.level < q.level; });
+    };
+    int w = *std::min_element(starters.begin(), starters.end(), levels_less);
+    const std::vector<Bit> &bits = nodes_[w].tx_bits();
+    uint64_t sof = nodes_[w].cell_start() + bit_ns_;
+    if (!clean_span(sof, bits))
+        return false;
+    std::vector<size_t> lost_at(nodes_.size(), 0);
+    for (int s : starters) {
+        if (s == w)
+            continue;
+        const auto &mine = nodes_[s].tx_bits();
+        size_t d = 0;
+        while (d < mine.size() && d < bits.size() && mine[d].level == bits[d].level)
+            ++d;
+        if (d >= mine.size() || d >= bits.size() || mine[d].field != Field::Arbitration || mine[d].stuff)
+            return false; // the same arbitration field: a collision, bit by bit
+        lost_at[s] = d;
+    }
+    size_t len = bits.size();
+    Frame f = nodes_[w].tx_frame();
+    for (int s : starters)
+        if (s != w)
+            nodes_[s].lose_arbitration(sof + (lost_at[s] + 1) * bit_ns_, *this);
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        nodes_[i].finish_frame_at_once(sof, len, static_cast<int>(i) == w);
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (static_cast<int>(i) != w)
+            nodes_[i].succeed_reception(sof + (len - 1) * bit_ns_, f, *this);
+    nodes_[w].succeed_transmission(sof + len * bit_ns_, *this);
+    engine_ = sof + (len - 1) * bit_ns_ + 1;
+    ++stats_.frames_at_once;
+    return true;
+}
+
+// No fault touches the frame: no change of connection or stuck level, no
+// flipped sample, an ACK allowed in its slot.
+bool Bus::clean_span(uint64_t sof, const std::vector<Bit> &bits) const {
+    uint64_t end = sof + bits.size() * bit_ns_;
+    if (next_change_after(sof) < end)
+        return false;
+    uint64_t sample0 = nodes_.front().sample_time() + bit_ns_;
+    for (size_t i = 0; i < bits.size(); ++i) {
+        uint64_t s = sample0 + i * bit_ns_;
+        if (bits[i].field == Field::AckSlot && ack_suppressed(sof + i * bit_ns_))
+            return false;
+        for (size_t n = 0; n < nodes_.size(); ++n)
+            if (flipped(static_cast<int>(n), s))
+                return false;
+    }
+    return true;
+}
+
+} // namespace can

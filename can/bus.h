@@ -1,0 +1,101 @@
+// A multi-node CAN bus in bus time (nanoseconds).  Nodes are Controllers with
+// their own bit time; the bus is wired-AND (dominant wins) and each node
+// samples it once per bit at its sample point.  A clean frame between nodes
+// on the bus's bit time is computed at once; a frame with a fault in it, or
+// with a node on another bit time, is run bit by bit.  Both give the same
+// results (tests compare them).  Independent of the MCU model: a System runs
+// it in lock-step through next_event_time() and advance_to().
+#pragma once
+
+#include "controller.h"
+#include "faults.h"
+#include "node.h"
+
+#include <functional>
+#include <queue>
+#include <vector>
+
+namespace can {
+
+struct NodeConfig {
+    uint64_t bit_ns = 0;            // 0: the bus's bit time
+    unsigned sample_permille = 875; // sample point within the bit
+};
+
+class Bus : private NodeHost {
+public:
+    explicit Bus(uint64_t bit_ns);
+
+    // Returns the node's number (0, 1, ...), as fault SPECs name it.
+    int attach(Controller &c, NodeConfig config = {});
+    // Faults take effect from their own times; add them before the bus gets there.
+    void add_fault(const Fault &f);
+    // The node has a frame to offer from `when` (>= now()).  The bus asks
+    // next_frame() at each chance to send until it answers none.
+    void frame_ready(int node, uint64_t when);
+
+    // Runs the bus to `t`: every callback due by then is made, in time order.
+    void advance_to(uint64_t t);
+    uint64_t now() const { return now_; }
+    // No callback happens before this time (kForever if none is coming).
+    uint64_t next_event_time() const;
+
+    const Counters &counters(int node) const { return published_.at(node); }
+    uint64_t bit_ns() const { return bit_ns_; }
+    // The shortest time from a frame's SOF to its delivery: a lock-step
+    // window no longer than this never delivers a frame late.
+    uint64_t min_frame_latency_ns() const { return kMinDeliveryBits * bit_ns_; }
+
+    // Every frame a receiver accepted, once, at its valid instant.
+    void on_frame(std::function<void(uint64_t, const Frame &)> f) { observer_ = std::move(f); }
+    // Off: every frame bit by bit (tests compare the two).
+    void set_fast_path(bool on) { fast_ = on; }
+    struct Stats {
+        uint64_t frames_at_once = 0;
+        uint64_t samples = 0; // bit-by-bit samples taken
+    };
+    const Stats &stats() const { return stats_; }
+
+private:
+    // NodeHost
+    void report(Report r) override;
+    std::optional<Frame> offer(int node, uint64_t when, bool &babble) override;
+    bool ack_suppressed(uint64_t when) const override;
+    bool first_delivery(uint64_t sof) override;
+
+    void run(uint64_t limit);
+    void step(uint64_t t);
+    void release(uint64_t t);
+    bool quiescent() const;
+    uint64_t quiet_until() const;
+    uint64_t next_change_after(uint64_t t) const;
+    void apply_faults(uint64_t t);
+    bool bus_level() const;
+    bool seen_by(const Node &n, uint64_t t) const;
+    bool flipped(int node, uint64_t t) const;
+    bool frame_at_once(uint64_t t);
+    bool clean_span(uint64_t sof, const std::vector<Bit> &bits) const;
+
+    uint64_t bit_ns_;
+    uint64_t now_ = 0;
+    uint64_t engine_ = 0; // the engine has processed every event before this
+    std::vector<Node> nodes_;
+    std::vector<Counters> published_;
+    std::vector<Fault> faults_;
+    std::vector<uint64_t> changes_; // times a stuck span or a disconnection starts or ends
+    bool stuck_ = false;
+    bool level_ = true;
+    bool fast_ = true;
+    uint64_t last_logged_sof_ = kForever;
+    uint64_t seq_ = 0;
+    struct Later {
+        bool operator()(const Report &a, const Report &b) const {
+            return a.when != b.when ? a.when > b.when : a.seq > b.seq;
+        }
+    };
+    std::priority_queue<Report, std::vector<Report>, Later> reports_;
+    std::function<void(uint64_t, const Frame &)> observer_;
+    Stats stats_;
+};
+
+} // namespace can

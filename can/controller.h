@@ -1,0 +1,42 @@
+// What a CAN controller attached to the bus sees of it.  The PIC18F258 CAN
+// module implements this; tests implement it with scripted nodes.  Times are
+// bus time in nanoseconds.
+#pragma once
+
+#include "frame.h"
+
+#include <cstdint>
+#include <optional>
+
+namespace can {
+
+enum class ErrorType : uint8_t { Bit, Stuff, Crc, Form, Ack };
+
+// Linux's reading of the counters: warning from 96, passive from 128,
+// bus-off from 256 (TEC only).
+enum class ErrorState : uint8_t { Active, Warning, Passive, BusOff };
+
+struct Counters {
+    int tec = 0;
+    int rec = 0;
+    ErrorState state = ErrorState::Active;
+    bool operator==(const Counters &) const = default;
+};
+
+const char *name(ErrorType t);
+const char *name(ErrorState s);
+
+class Controller {
+public:
+    virtual ~Controller() = default;
+    // Asked at each chance to start a frame: the frame to send next, if any.
+    // The same frame is offered again after a lost arbitration or an error.
+    virtual std::optional<Frame> next_frame(uint64_t now) = 0;
+    virtual void on_arbitration_lost(uint64_t /*when*/) {}
+    virtual void on_error(uint64_t /*when*/, ErrorType /*type*/, bool /*transmitting*/) {}
+    virtual void on_transmitted(uint64_t /*when*/, const Frame &) {}
+    virtual void on_received(uint64_t /*when*/, const Frame &) {}
+    virtual void on_state(uint64_t /*when*/, const Counters &) {}
+};
+
+} // namespace can

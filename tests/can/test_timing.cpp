@@ -1,0 +1,170 @@
+// Timing claims: frame durations from content, arbitration instants, the
+// error-confinement sequence to bus-off and the recovery instant.
+#include "test_node.h"
+
+#include <gtest/gtest.h>
+
+using namespace can_test;
+
+namespace {
+constexpr uint64_t kBit = 1000; // 1 Mbit/s
+// A frame requested at 0 starts at the boundary after the node's first
+// sample point (875 ns): SOF occupies [1000, 2000).
+constexpr uint64_t kSof = 1000;
+} // namespace
+
+TEST(CanTiming, EightByteFrameArrivesAfterItsBitCount) {
+    for (bool fast : {true, false}) {
+        Bus bus(kBit);
+        bus.set_fast_path(fast);
+        TestNode a, b;
+        bus.attach(a);
+        bus.attach(b);
+        Frame f = frame(0x123, {0xDE, 0xAD, 0xBE, 0xEF, 0xCA, 0xFE, 0xBA, 0xBE});
+        const uint64_t bits = 44 + 64 + 5; // 5 stuff bits (CanFrame.EightByteFramesAgainstTheFormula)
+        send(bus, 0, a, f, 0);
+        send(bus, 0, a, frame(0x124, {}), 0);
+        bus.advance_to(1000000);
+        ASSERT_EQ(b.received.size(), 2u);
+        // Receivers: valid at the end of the 6th EOF bit; the transmitter at the 7th.
+        EXPECT_EQ(b.received[0].first, kSof + (bits - 1) * kBit);
+        EXPECT_EQ(a.transmitted[0].first, kSof + bits * kBit);
+        // The next frame follows the 3-bit intermission.
+        uint64_t sof2 = kSof + (bits + 3) * kBit;
+        Frame g = frame(0x124, {});
+        EXPECT_EQ(a.transmitted[1].first, sof2 + frame_length_bits(g) * kBit);
+        EXPECT_EQ(b.received[0].second, f);
+        EXPECT_EQ(bus.stats().frames_at_once, fast ? 2u : 0u);
+    }
+}
+
+TEST(CanTiming, WorstCaseFrameTakesItsStuffBits) {
+    Bus bus(kBit);
+    TestNode a, b;
+    bus.attach(a);
+    bus.attach(b);
+    send(bus, 0, a, frame(0x000, {0x01, 0xE1, 0xE1, 0xE1, 0xE1, 0xE1, 0xE1, 0xE1}), 0);
+    bus.advance_to(1000000);
+    ASSERT_EQ(a.transmitted.size(), 1u);
+    EXPECT_EQ(a.transmitted[0].first, kSof + 130 * kBit); // 44 + 64 + 22 stuff bits
+}
+
+TEST(CanTiming, LowerIdentifierWinsAndTheLoserRetriesAfter) {
+    for (bool fast : {true, false}) {
+        Bus bus(kBit);
+        bus.set_fast_path(fast);
+        TestNode a, b, c;
+        bus.attach(a);
+        bus.attach(b);
+        bus.attach(c);
+        Frame fa = frame(0x200, {1}), fb = frame(0x100, {2});
+        send(bus, 0, a, fa, 0);
+        send(bus, 1, b, fb, 0);
+        bus.advance_to(1000000);
+        // 0x200 = 010 0000 0000 and 0x100 = 001 0000 0000 part at the second
+        // ID bit, bit 2 after SOF: a learns it at that bit's end.
+        ASSERT_EQ(a.lost.size(), 1u);
+        EXPECT_EQ(a.lost[0], kSof + 3 * kBit);
+        ASSERT_EQ(b.transmitted.size(), 1u);
+        uint64_t b_len = frame_length_bits(fb);
+        EXPECT_EQ(b.transmitted[0].first, kSof + b_len * kBit);
+        uint64_t a_sof = kSof + (b_len + 3) * kBit;
+        ASSERT_EQ(a.transmitted.size(), 1u);
+        EXPECT_EQ(a.transmitted[0].first, a_sof + frame_length_bits(fa) * kBit);
+        ASSERT_EQ(c.received.size(), 2u);
+        EXPECT_EQ(c.received[0].second, fb);
+        EXPECT_EQ(c.received[1].second, fa);
+        EXPECT_EQ(a.received.size(), 1u); // the loser received the winner's frame
+    }
+}
+
+TEST(CanTiming, StandardBeatsExtendedAndDataBeatsRemote) {
+    auto winner = [](Frame x, Frame y) {
+        Bus bus(kBit);
+        TestNode a, b, c;
+        bus.attach(a);
+        bus.attach(b);
+        bus.attach(c);
+        send(bus, 0, a, x, 0);
+        send(bus, 1, b, y, 0);
+        bus.advance_to(1000000);
+        return c.received.at(0).second;
+    };
+    Frame std_f = frame(0x123, {});
+    Frame ext_f = frame(0x123u << 18, {}, true); // same 11-bit base
+    EXPECT_EQ(winner(ext_f, std_f), std_f);
+    EXPECT_EQ(winner(std_f, ext_f), std_f);
+    Frame remote = frame(0x123, {});
+    remote.remote = true;
+    EXPECT_EQ(winner(remote, std_f), std_f);
+    Frame ext_remote = ext_f;
+    ext_remote.remote = true;
+    EXPECT_EQ(winner(ext_remote, ext_f), ext_f);
+}
+
+TEST(CanTiming, LoneTransmitterBecomesErrorPassiveAndStaysAt128) {
+    Bus bus(kBit);
+    TestNode a;
+    bus.attach(a);
+    Frame f = frame(0x123, {0xDE, 0xAD, 0xBE, 0xEF});
+    send(bus, 0, a, f, 0);
+    const uint64_t ack = 34 + 32 + 2 + 1; // the ACK slot's bit index after SOF
+    bus.advance_to(2000000);
+    // Error-active: ACK error at the ACK slot, flag 6 + delimiter 8 +
+    // intermission 3, so each attempt takes ack + 18 bits.
+    ASSERT_GE(a.errors.size(), 16u);
+    EXPECT_EQ(a.errors[0].first, kSof + (ack + 1) * kBit);
+    EXPECT_EQ(a.errors[1].first, kSof + (ack + 18 + ack + 1) * kBit);
+    ASSERT_EQ(a.states.size(), 2u);
+    EXPECT_EQ(a.states[0].second, (Counters{96, 0, ErrorState::Warning}));
+    EXPECT_EQ(a.states[1].second, (Counters{128, 0, ErrorState::Passive}));
+    EXPECT_EQ(a.states[1].first, kSof + (15 * (ack + 18) + ack + 1) * kBit);
+    bus.advance_to(20000000);
+    EXPECT_GT(a.errors.size(), 100u);
+    EXPECT_EQ(bus.counters(0), (Counters{128, 0, ErrorState::Passive}));
+    EXPECT_EQ(a.states.size(), 2u);
+    // Error-passive attempts add the 8-bit suspend transmission.
+    uint64_t passive_gap = a.errors[20].first - a.errors[19].first;
+    EXPECT_EQ(passive_gap, (ack + 18 + 8) * kBit);
+}
+
+// A flip seen by every node turns a recessive stuff bit in the data field
+// dominant: the transmitter reads a bit error, the receiver a stuff error, at
+// the same bit.  32 of them take the transmitter to bus-off (TEC 256).
+TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
+    Bus bus(kBit);
+    TestNode a, b;
+    bus.attach(a);
+    bus.attach(b);
+    Frame f = frame(0x555, {0x00});
+    auto bits = frame_bits(f);
+    uint64_t s = 0;
+    while (!(bits[s].stuff && bits[s].field == Field::Data))
+        ++s;
+    uint64_t sof = kSof;
+    for (int k = 1; k <= 32; ++k) {
+        bus.add_fault(BitFlipAt{sof + s * kBit});
+        sof += (s + (k >= 16 ? 26 : 18)) * kBit; // passive from the 16th: + suspend
+    }
+    send(bus, 0, a, f, 0);
+    bus.advance_to(10000000);
+    ASSERT_EQ(a.states.size(), 4u);
+    EXPECT_EQ(a.states[0].second.state, ErrorState::Warning);
+    EXPECT_EQ(a.states[1].second.state, ErrorState::Passive);
+    EXPECT_EQ(a.states[2].second, (Counters{256, 0, ErrorState::BusOff}));
+    EXPECT_EQ(a.states[3].second, (Counters{0, 0, ErrorState::Active}));
+    uint64_t off = a.states[2].first;
+    // The bus-off instant: the bit after the 32nd flipped one.
+    uint64_t sof32 = kSof;
+    for (int k = 1; k < 32; ++k)
+        sof32 += (s + (k >= 16 ? 26 : 18)) * kBit;
+    EXPECT_EQ(off, sof32 + (s + 1) * kBit);
+    // b's active flag fills the 6 bits after; then 128 x 11 recessive bits.
+    EXPECT_EQ(a.states[3].first, off + (6 + 128 * 11) * kBit);
+    EXPECT_EQ(b.errors.size(), 32u);
+    EXPECT_EQ(b.errors[0].second, ErrorType::Stuff);
+    EXPECT_EQ(a.errors[0].second, ErrorType::Bit);
+    // Recovered, a sends its frame.
+    ASSERT_EQ(b.received.size(), 1u);
+    EXPECT_EQ(b.received[0].second, f);
+}
