@@ -91,10 +91,10 @@ uint8_t Timer1::read_tmr1h(uint16_t) {
     return static_cast<uint8_t>(counter_ >> 8);
 }
 
-// Any write into the counter clears the prescaler; in RD16 mode a TMR1H
-// write only fills the buffer and leaves the prescaler alone.
+// Any write into the counter (brought up to now by the caller) clears the
+// prescaler; in RD16 mode a TMR1H write only fills the buffer and leaves the
+// prescaler alone.
 void Timer1::load(uint16_t value) {
-    advance(core_.now());
     counter_ = value;
     prescaler_ = 0;
     reschedule();
