@@ -27,6 +27,8 @@ gtest_discover_tests(test_fil PROPERTIES LABELS "fil;timing")
 
 # Timer1, Timer2, A/D and the analog multiplexer.
 fil_firmware(t1_16bit t1_16bit.c)
+fil_firmware(t1_toggle t1_toggle.c)
+fil_firmware(t1_toggle_8 t1_toggle.c DEFINES T1CON_VALUE=0xB1)
 fil_firmware(t2_toggle t2_toggle.c)
 fil_firmware(t2_toggle_4_10 t2_toggle.c DEFINES PR2_VALUE=249 T2CON_VALUE=0x4D)
 fil_firmware(t2_toggle_16_16 t2_toggle.c DEFINES PR2_VALUE=9 T2CON_VALUE=0x7E)
@@ -40,7 +42,8 @@ fil_firmware(adc_mux adc_mux.c)
 add_executable(test_analog_fil test_analog_fil.cpp)
 target_link_libraries(test_analog_fil PRIVATE pic18plant GTest::gtest_main)
 target_compile_definitions(test_analog_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(test_analog_fil fil_t1_16bit fil_t2_toggle fil_t2_toggle_4_10 fil_t2_toggle_16_16
+add_dependencies(test_analog_fil fil_t1_16bit fil_t1_toggle fil_t1_toggle_8
+  fil_t2_toggle fil_t2_toggle_4_10 fil_t2_toggle_16_16
   fil_t2_toggle_4_3 fil_adc_poll fil_adc_poll_rc fil_adc_poll_2tosc fil_adc_poll_8tosc fil_adc_poll_32tosc
   fil_adc_mux)
 gtest_discover_tests(test_analog_fil PROPERTIES LABELS "fil;timing")

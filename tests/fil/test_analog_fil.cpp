@@ -67,6 +67,21 @@ TEST(Timer1Firmware, Rd16ReadIsCoherentAcrossTheRollover) {
     EXPECT_EQ(m.bus().get(sfr::LATC), rh.access.value);
 }
 
+// The low-priority ISR toggles RC2 at TMR1IF: every 65536 x prescale Tcy.
+TEST(Timer1Firmware, LowPriorityOverflowInterruptPeriod) {
+    for (auto [fw, prescale] : {std::pair{"t1_toggle", 1u}, std::pair{"t1_toggle_8", 8u}}) {
+        Mcu m(config(), firmware(fw));
+        EdgeRecorder rc2(m.pin("RC2"), "RC2");
+        m.run_until(12 * 65536ull * prescale);
+        auto halves = rc2.intervals_between_edges();
+        ASSERT_GE(halves.size(), 9u) << fw;
+        for (uint64_t h : halves)
+            ASSERT_EQ(h, 65536u * prescale) << fw;
+        EXPECT_EQ(m.irq().stats(Vector::Low).count, halves.size() + 1) << fw;
+        EXPECT_EQ(m.irq().stats(Vector::High).count, 0u) << fw;
+    }
+}
+
 // The ISR toggles RC0 at TMR2IF: the half period is the flag period.
 TEST(Timer2Firmware, InterruptPeriodIsPr2PlusOneTimesPrescaleTimesPostscale) {
     struct Case {
@@ -141,4 +156,37 @@ TEST(AdcFirmware, MuxSwitchThenEarlyAndSettledConversions) {
     uint64_t reconnect = gos[0] + m.adc().conversion_cycles();
     ASSERT_GT(static_cast<double>(gos[1] - reconnect) * 100e-9, 7.35 * tau) << "the firmware waits long enough";
     EXPECT_EQ(code(1), std::floor(v1 / 5 * 1024));
+}
+
+// ADCON0, ADRES and PIR1 are stable, TMR1L/TMR1H/TMR2 are not (decision
+// R11): fast-forwarding the GO/DONE waits changes no write and no result
+// read, value or cycle (the skipped iterations' own reads of ADCON0 are the
+// only accesses missing).
+TEST(AdcFirmware, SpinFastForwardChangesNothing) {
+    for (const char *fw : {"adc_poll", "adc_poll_rc", "adc_mux", "t1_16bit", "t2_toggle_4_3"}) {
+        std::vector<TracedAccess> logs[2];
+        uint64_t skipped[2];
+        for (int ff = 0; ff < 2; ++ff) {
+            Mcu m(config(ff == 1), firmware(fw));
+            AnalogMux mux(m.core(), m.tcy_ps(), m.pin("RB0"), m.pin("RB1"), m.pin("RB2"), m.an(0));
+            mux.channel(0).drive(0, 3.0, 1000);
+            mux.channel(1).drive(0, 1.0, 1000);
+            m.bus().set_tracer([&m, &log = logs[ff]](const SfrAccess &a) {
+                if (a.write || a.addr != sfr::ADCON0)
+                    log.push_back({m.now(), a});
+            });
+            m.run_until(30000);
+            skipped[ff] = m.spin_skipped_cycles();
+        }
+        ASSERT_EQ(logs[0].size(), logs[1].size()) << fw;
+        for (std::size_t i = 0; i < logs[0].size(); ++i) {
+            const TracedAccess &a = logs[0][i], &b = logs[1][i];
+            ASSERT_TRUE(a.cycle == b.cycle && a.access.addr == b.access.addr && a.access.value == b.access.value &&
+                        a.access.write == b.access.write)
+                << fw << " access " << i;
+        }
+        EXPECT_EQ(skipped[0], 0u);
+        if (std::string(fw).rfind("adc_", 0) == 0)
+            EXPECT_GT(skipped[1], 0u) << fw << ": the GO/DONE wait should be skipped";
+    }
 }
