@@ -21,10 +21,10 @@ Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns) {
 
 int Bus::attach(Controller &c, NodeConfig config) {
     uint64_t bit = config.bit_ns ? config.bit_ns : bit_ns_;
-    if (config.sample_permille == 0 || config.sample_permille >= 1000)
-        throw std::invalid_argument("CAN sample point must lie inside the bit");
+    if (config.sample_permille == 0 || config.sample_permille >= 1000 || config.sjw_permille >= 1000)
+        throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
     int id = static_cast<int>(nodes_.size());
-    nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000);
+    nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000, bit * config.sjw_permille / 1000);
     published_.emplace_back();
     return id;
 }
@@ -173,7 +173,7 @@ void Bus::release(uint64_t t) {
 }
 
 // One instant: cells begin, faults start or end, nodes synchronise to a
-// falling edge, then every node whose sample point it is samples.
+// recessive-to-dominant edge, then every node whose sample point it is samples.
 void Bus::step(uint64_t t) {
     for (Node &n : nodes_)
         if (n.sampled() && n.next_time() == t)
@@ -182,9 +182,12 @@ void Bus::step(uint64_t t) {
     bool was = level_;
     level_ = bus_level();
     if (was && !level_)
-        for (Node &n : nodes_)
+        for (Node &n : nodes_) {
             if (n.hard_syncs() && n.drive())
                 n.hard_sync(t);
+            else if (n.resyncs())
+                n.resync(t);
+        }
     level_ = bus_level();
     bool sampled = false;
     for (Node &n : nodes_)

@@ -3,7 +3,8 @@
 // samples it once per bit at its sample point.  A clean frame between nodes
 // on the bus's bit time is computed at once; a frame with a fault in it, or
 // with a node on another bit time, is run bit by bit.  Both give the same
-// results (tests compare them).  Independent of the MCU model: a System runs
+// results (tests compare them).  Nodes hard-synchronise on SOF and
+// resynchronise on recessive-to-dominant edges by up to their SJW.  Independent of the MCU model: a System runs
 // it in lock-step through next_event_time() and advance_to().
 #pragma once
 
@@ -20,6 +21,7 @@ namespace can {
 struct NodeConfig {
     uint64_t bit_ns = 0;            // 0: the bus's bit time
     unsigned sample_permille = 875; // sample point within the bit
+    unsigned sjw_permille = 125;    // synchronisation jump width: 1 TQ of an 8-TQ bit
 };
 
 class Bus : private NodeHost {

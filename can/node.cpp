@@ -1,5 +1,7 @@
 #include "node.h"
 
+#include <algorithm>
+
 namespace can {
 
 namespace {
@@ -26,6 +28,20 @@ void Node::hard_sync(uint64_t t) {
     drive_ = next_drive_;
 }
 
+// An edge before the sample point comes late: the cell is lengthened.  One
+// after it belongs to the next bit, which comes early: the cell is shortened,
+// and if by the whole error the next cell begins at the edge.
+void Node::resync(uint64_t t) {
+    if (!sampled_) {
+        cell_start_ += std::min(t - cell_start_, sjw_ns_);
+        return;
+    }
+    uint64_t shorten = std::min(cell_end() - t, sjw_ns_);
+    cell_start_ -= shorten;
+    if (cell_end() == t)
+        begin_cell();
+}
+
 void Node::reconnect() {
     connected_ = true;
     mode_ = Mode::Integrating;
@@ -39,16 +55,11 @@ void Node::request(uint64_t t) {
     wants_ = true;
 }
 
-void Node::emit(NodeHost &host, Report::Kind kind, bool tx_related) {
-    Report r{cell_end(), id_, kind};
-    r.counters = ec_.counters();
-    r.to_controller = !(tx_related && tx_babble_);
-    host.report(r);
-}
-
 // Every counter change is published; a state change also tells the controller.
 void Node::publish(NodeHost &host, bool state_changed) {
-    emit(host, state_changed ? Report::Kind::State : Report::Kind::Counters);
+    Report r{cell_end(), id_, state_changed ? Report::Kind::State : Report::Kind::Counters};
+    r.counters = ec_.counters();
+    host.report(r);
 }
 
 void Node::sample(bool level, NodeHost &host) {

@@ -44,7 +44,8 @@ class Node {
 public:
     enum class Mode : uint8_t { Idle, Integrating, Frame, ErrorFlag, ErrorDelim, Intermission, Suspend, BusOff };
 
-    Node(int id, Controller *c, uint64_t bit_ns, uint64_t sample_ns) : id_(id), ctl_(c), bit_ns_(bit_ns), sample_ns_(sample_ns) {}
+    Node(int id, Controller *c, uint64_t bit_ns, uint64_t sample_ns, uint64_t sjw_ns)
+        : id_(id), ctl_(c), bit_ns_(bit_ns), sample_ns_(sample_ns), sjw_ns_(sjw_ns) {}
 
     // --- bit clock ---
     uint64_t bit_ns() const { return bit_ns_; }
@@ -58,6 +59,10 @@ public:
     // Hard synchronisation on a recessive-to-dominant edge at `t`.
     bool hard_syncs() const;
     void hard_sync(uint64_t t);
+    // Resynchronisation inside a frame: the cell moves by the phase error,
+    // at most the synchronisation jump width.
+    bool resyncs() const { return connected_ && in_traffic() && drive_; }
+    void resync(uint64_t t);
 
     // --- the protocol ---
     void sample(bool level, NodeHost &host);
@@ -79,7 +84,6 @@ public:
     bool starting() const { return mode_ == Mode::Frame && transmitting_ && tx_pos_ == 0; }
     const std::vector<Bit> &tx_bits() const { return tx_; }
     const Frame &tx_frame() const { return tx_frame_; }
-    bool tx_is_babble() const { return tx_babble_; }
 
     // Recessive samples still needed to leave bus-off or integration, 0 if
     // the node is in neither.
@@ -97,7 +101,6 @@ public:
 
 private:
     uint64_t cell_end() const { return cell_start_ + bit_ns_; }
-    void emit(NodeHost &host, Report::Kind kind, bool tx_related = false);
     void publish(NodeHost &host, bool state_changed);
     void try_start(NodeHost &host);
     void start_receiving(bool sof_level, NodeHost &host);
@@ -113,7 +116,7 @@ private:
 
     int id_;
     Controller *ctl_;
-    uint64_t bit_ns_, sample_ns_;
+    uint64_t bit_ns_, sample_ns_, sjw_ns_;
     uint64_t cell_start_ = 0;
     bool sampled_ = false;
     bool drive_ = true, next_drive_ = true;

@@ -181,6 +181,33 @@ TEST(CanBus, MismatchedBitRateSeesAndCausesErrors) {
     EXPECT_GT(b.received[0].first, slow.states.back().first);
 }
 
+// 0.5 % off: resynchronising on edges (SJW 1/8 bit) keeps the node in
+// step, as on a real bus; without resynchronisation it drifts out of the bit.
+TEST(CanBus, SmallBitRateErrorIsAbsorbedByResynchronisation) {
+    for (unsigned sjw : {125u, 0u}) {
+        Bus bus(1000);
+        TestNode a, b, off;
+        bus.attach(a);
+        bus.attach(b);
+        bus.attach(off, NodeConfig{1005, 875, sjw});
+        for (int i = 0; i < 5; ++i) {
+            send(bus, 2, off, frame(0x100 + i, {0xDE, 0xAD, 0xBE, 0xEF, 0x00, 0xFF, uint8_t(i), 0x55}), i * 200000);
+            send(bus, 0, a, frame(0x300 + i, {0x12, 0x34, uint8_t(i)}), i * 200000 + 100000);
+            bus.advance_to(i * 200000 + 100000);
+        }
+        bus.advance_to(2000000);
+        if (sjw) {
+            EXPECT_EQ(b.received.size(), 10u);
+            EXPECT_EQ(off.received.size(), 5u);
+            EXPECT_TRUE(off.errors.empty());
+            EXPECT_TRUE(b.errors.empty());
+        } else {
+            EXPECT_FALSE(b.errors.empty());
+            EXPECT_FALSE(off.errors.empty());
+        }
+    }
+}
+
 TEST(CanBus, LatencyFigureAndNextEvent) {
     Bus bus(1000);
     EXPECT_EQ(bus.min_frame_latency_ns(), 43000u);
