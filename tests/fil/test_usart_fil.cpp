@@ -144,3 +144,25 @@ TEST(UsartFirmware, WaitForTxifThatIsAlreadySetDoesNotSkip) {
         EXPECT_LT(rc0.edges()[0].cycle, 100u) << "spin ff " << spin_ff;
     }
 }
+
+// RCIF as an interrupt: each stop bit vectors 3 Tcy later, the ISR's RCREG
+// read clears the flag, and 40 back-to-back bytes at the firmware's own
+// rate all come back without an overrun.
+TEST(UsartFirmware, InterruptDrivenEchoKeepsUp) {
+    Mcu m(config(), firmware("usart_isr_echo"));
+    MemoryStream host;
+    SerialLine line(m, host); // exactly the firmware's rate
+    std::vector<uint8_t> sent;
+    for (unsigned i = 0; i < 40; ++i)
+        sent.push_back(static_cast<uint8_t>('A' + i));
+    m.run_until(1000);
+    for (uint8_t c : sent)
+        line.send(c);
+    m.run_until(1000 + 42 * kFrame);
+    EXPECT_EQ(host.bytes(), sent);
+    const IsrStats &high = m.irq().stats(Vector::High);
+    EXPECT_EQ(high.count, sent.size());
+    EXPECT_EQ(high.worst_latency, InterruptController::kLatency);
+    EXPECT_EQ(m.irq().lost(Irq::RC), 0u);
+    EXPECT_EQ(m.usart().stats().overruns, 0u);
+}
