@@ -137,3 +137,11 @@ TEST(Timer1, StoppedTimerHolds) {
     EXPECT_EQ(read_at(m, 1'000'000, sfr::TMR1L), 30);
     EXPECT_FALSE(m.bus().bit(sfr::PIR1, b::PIR1::TMR1IF));
 }
+
+// Spin loops reading the counter must not be fast-forwarded (decision R11).
+TEST(Timer1, CounterRegistersAreNotStable) {
+    Mcu m(bare_config());
+    EXPECT_FALSE(m.bus().stable(sfr::TMR1L));
+    EXPECT_FALSE(m.bus().stable(sfr::TMR1H));
+    EXPECT_TRUE(m.bus().stable(sfr::T1CON));
+}

@@ -101,3 +101,9 @@ TEST(Timer2, StoppedTimerHolds) {
     EXPECT_EQ(read_at(m, 100000, sfr::TMR2), 30);
     EXPECT_FALSE(m.bus().bit(sfr::PIR1, b::PIR1::TMR2IF));
 }
+
+TEST(Timer2, CounterIsNotStable) {
+    Mcu m(bare_config());
+    EXPECT_FALSE(m.bus().stable(sfr::TMR2));
+    EXPECT_TRUE(m.bus().stable(sfr::PR2));
+}
