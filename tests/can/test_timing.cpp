@@ -168,3 +168,29 @@ TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
     ASSERT_EQ(b.received.size(), 1u);
     EXPECT_EQ(b.received[0].second, f);
 }
+
+// Five equal bits at the CRC's end are followed by a stuff bit before the
+// CRC delimiter (stuffing covers the whole CRC sequence): the receivers'
+// destuffing agrees, bit by bit and at once.
+TEST(CanTiming, StuffBitAfterTheCrcsLastBit) {
+    Frame f;
+    for (f.id = 0; f.id <= 0x7FF; ++f.id) {
+        auto bits = frame_bits(f);
+        if (bits[bits.size() - 11].stuff)
+            break;
+    }
+    ASSERT_LE(f.id, 0x7FFu);
+    for (bool fast : {true, false}) {
+        Bus bus(kBit);
+        bus.set_fast_path(fast);
+        TestNode a, b;
+        bus.attach(a);
+        bus.attach(b);
+        send(bus, 0, a, f, 0);
+        bus.advance_to(1000000);
+        ASSERT_EQ(b.received.size(), 1u);
+        EXPECT_EQ(b.received[0].second, f);
+        EXPECT_EQ(a.transmitted[0].first, kSof + frame_length_bits(f) * kBit);
+        EXPECT_TRUE(b.errors.empty());
+    }
+}
