@@ -56,7 +56,6 @@ public:
     // receiver has first been enabled (the far end waits for the board to
     // start; later, it sends whether the MCU listens or not).
     void send(uint16_t word);
-    std::size_t queued() const { return queue_.size() + (tx_busy_ ? 1 : 0); }
     const SerialLineStats &stats() const { return stats_; }
     // Tcy per bit the far end uses now.
     double bit_cycles() const;

@@ -45,7 +45,7 @@ public:
     // SPEN and CREN set and no overrun: a frame on RC7 would be received.
     bool receiving() const;
     // Called when the receiver becomes ready to receive (a far end that
-    // waits for the board to start listens here).
+    // waits for the board to start listens here; one listener per USART).
     void on_receiver_ready(std::function<void()> f) { ready_listener_ = std::move(f); }
     const UsartStats &stats() const { return stats_; }
     // The reason the run must stop (synchronous mode), or empty.
