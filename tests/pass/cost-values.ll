@@ -53,6 +53,42 @@ define void @bcf_btg() {
   ret void
 }
 
+; LATCbits.LATC0 ^= 1 as clang expands it: two reads of LATC, and/or/xor.
+; Still one BTG: the first read carries 1 Tcy, the rest is free.
+; CHECK-LABEL: define void @btg_bitfield(
+; CHECK:       add i64 %pic18.cycles, 1
+; CHECK:       call i8 @__pic18_sfr_read(i16 3979)
+; CHECK-NOT:   %pic18.cycles
+; CHECK:       call i8 @__pic18_sfr_read(i16 3979)
+; CHECK-NOT:   %pic18.cycles
+; CHECK:       call void @__pic18_sfr_write(i16 3979,
+; CHECK-NOT:   %pic18.cycles
+; CHECK:       ret void
+define void @btg_bitfield() {
+  %1 = load volatile i8, i8* getelementptr inbounds ([4096 x i8], [4096 x i8]* @__pic18_sfr, i64 0, i64 3979)
+  %2 = and i8 %1, 1
+  %3 = load volatile i8, i8* getelementptr inbounds ([4096 x i8], [4096 x i8]* @__pic18_sfr, i64 0, i64 3979)
+  %4 = and i8 %3, -2
+  %5 = or i8 %4, %2
+  %6 = xor i8 %5, 1
+  store volatile i8 %6, i8* getelementptr inbounds ([4096 x i8], [4096 x i8]* @__pic18_sfr, i64 0, i64 3979)
+  ret void
+}
+
+; T0CONbits.T0PS = 3: a 3-bit field is MOVF, ANDLW, IORLW, MOVWF.
+; CHECK-LABEL: define void @field_update(
+; CHECK:       add i64 %pic18.cycles, 1
+; CHECK:       call i8 @__pic18_sfr_read(i16 4053)
+; CHECK-NEXT:  %pic18.cycles1 = load i64
+; CHECK-NEXT:  add i64 %pic18.cycles1, 3
+define void @field_update() {
+  %1 = load volatile i8, i8* getelementptr inbounds ([4096 x i8], [4096 x i8]* @__pic18_sfr, i64 0, i64 4053)
+  %2 = and i8 %1, -8
+  %3 = or i8 %2, 3
+  store volatile i8 %3, i8* getelementptr inbounds ([4096 x i8], [4096 x i8]* @__pic18_sfr, i64 0, i64 4053)
+  ret void
+}
+
 ; Two bits: MOVLW + IORWF f,F: read 1 | or 1, in-place write 0.
 ; CHECK-LABEL: define void @two_bits(
 ; CHECK:       add i64 %pic18.cycles, 1

@@ -23,6 +23,8 @@ declare void @helper()
 ; CHECK-DAG: @[[PATHS:__pic18_spin_loop[.0-9]*]] = private constant { i32, i32, i16* } { i32 9, i32 1,
 ; CHECK-DAG: @[[NOP:__pic18_spin_loop[.0-9]*]] = private constant { i32, i32, i16* } { i32 4, i32 0, i16* null }
 ; CHECK-DAG: @[[DELAY:__pic18_spin_loop[.0-9]*]] = private constant { i32, i32, i16* } { i32 103, i32 0, i16* null }
+; CHECK-DAG: @[[WAIT_READS:__pic18_spin_reads[.0-9]*]] = private unnamed_addr constant [1 x i16] [i16 4082]
+; CHECK-DAG: @[[WAIT:__pic18_spin_loop[.0-9]*]] = private constant { i32, i32, i16* } { i32 3, i32 1, i16* getelementptr inbounds ([1 x i16], [1 x i16]* @[[WAIT_READS]], i32 0, i32 0) }
 ; CHECK-DAG: @[[INNER:__pic18_spin_loop[.0-9]*]] = private constant { i32, i32, i16* } { i32 7, i32 0, i16* null }
 
 ; while (1);  BRA $: 2
@@ -180,6 +182,37 @@ outer.latch:
   br label %outer
 }
 
+; for (;;) { while (!INTCONbits.TMR0IF); flag = 1; } as LLVM leaves it: one
+; loop headed by the wait, its back edges merged in an empty latch. The wait
+; gets its own loop back (BTFSS + BRA: 3); the rest loops through pic18.outer.
+; CHECK-LABEL: define void @wait_in_main_loop()
+; CHECK:       entry:
+; CHECK-NEXT:  br label %pic18.outer
+; CHECK:       pic18.outer:
+; CHECK-NEXT:  br label %wait
+; CHECK:       wait:
+; CHECK:       pic18.spin:
+; CHECK-NEXT:  call void @__pic18_spin({ i32, i32, i16* }* @[[WAIT]])
+; CHECK:       br i1 %c, label %wait, label %work
+; CHECK-NOT:   latch:
+; CHECK:       work:
+; CHECK:       store volatile i8 1, i8* @flag
+; CHECK-NEXT:  br label %pic18.outer
+define void @wait_in_main_loop() {
+entry:
+  br label %wait
+wait:
+  %v = load volatile i8, i8* getelementptr inbounds ([4096 x i8], [4096 x i8]* @__pic18_sfr, i64 0, i64 4082)
+  %b = and i8 %v, 4
+  %c = icmp eq i8 %b, 0
+  br i1 %c, label %latch, label %work
+latch:
+  br label %wait
+work:
+  store volatile i8 1, i8* @flag
+  br label %latch
+}
+
 ; Not spin loops:
 ; CHECK-LABEL: define void @counted(
 ; CHECK-NOT:   @__pic18_spin(
@@ -197,6 +230,10 @@ outer.latch:
 ; CHECK-NOT:   @__pic18_spin(
 ; CHECK-LABEL: define void @variable_delay(
 ; CHECK-NOT:   @__pic18_spin(
+; CHECK-LABEL: define void @merged_but_impure()
+; CHECK-NOT:   @__pic18_spin(
+; CHECK-NOT:   pic18.outer
+; CHECK:       latch:
 ; CHECK:       ret void
 
 ; for (i = 0; i < n; i++) Nop();  loop-carried i
@@ -287,6 +324,24 @@ loop:
   %v = load volatile i8, i8* @flag
   %c = icmp eq i8 %v, 0
   br i1 %c, label %loop, label %done
+done:
+  ret void
+}
+
+; A merged latch, but no side-effect-free way around: left as it is.
+define void @merged_but_impure() {
+entry:
+  br label %header
+header:
+  store volatile i8 1, i8* @flag
+  %v = load volatile i8, i8* @flag
+  %c = icmp eq i8 %v, 0
+  br i1 %c, label %latch, label %other
+other:
+  store volatile i8 2, i8* @flag
+  br i1 %c, label %latch, label %done
+latch:
+  br label %header
 done:
   ret void
 }

@@ -12,6 +12,7 @@ add_library(Pic18Pass MODULE
   Segments.cpp
   SfrLowering.cpp
   SpinLoops.cpp
+  WaitLoops.cpp
 )
 target_include_directories(Pic18Pass SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 target_include_directories(Pic18Pass PRIVATE ${PIC18_FWRT_DIR})

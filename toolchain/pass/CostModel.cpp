@@ -127,9 +127,18 @@ uint64_t CostModel::plain(const Instruction &I) const {
 }
 
 uint64_t CostModel::logic(const BinaryOperator &Op) const {
-    if (isBitTest(Op) || (isSingleBitOp(Op) && isInPlaceOp(Op)))
+    if (isBitTest(Op) || singleBitUpdate(Op))
         return 0; // part of a BTFSx or of a BSF/BCF/BTG
     return width("logic", Op.getType());
+}
+
+// The first read of a BSF/BCF/BTG carries the whole instruction; its other
+// reads, ops and write are free.
+Optional<uint64_t> CostModel::bitUpdate(const Instruction &I) const {
+    const Instruction *Write = singleBitUpdate(I);
+    if (!Write)
+        return None;
+    return firstRead(*Write) == &I ? get("bit.rmw") : 0;
 }
 
 // A constant shift is unrolled: whole bytes move, the rest shifts one bit
@@ -208,8 +217,8 @@ uint64_t CostModel::ret(const Instruction &I) const {
 }
 
 uint64_t CostModel::ramRead(const Instruction &I) const {
-    if (const Instruction *W = inPlaceWriteOf(I); W && isSingleBitOp(*inPlaceUpdate(*W)))
-        return get("bit.rmw");
+    if (Optional<uint64_t> Bit = bitUpdate(I))
+        return *Bit;
     const auto &L = cast<LoadInst>(I);
     uint64_t Bytes = picBytes(L.getType());
     switch (classify(L.getPointerOperand(), DL)) {
@@ -222,7 +231,7 @@ uint64_t CostModel::ramRead(const Instruction &I) const {
 }
 
 uint64_t CostModel::ramWrite(const Instruction &I) const {
-    if (inPlaceUpdate(I))
+    if (inPlaceUpdate(I) || singleBitUpdate(I))
         return 0; // the op wrote its result back (ADDWF f,F; BSF f,b)
     const auto &S = cast<StoreInst>(I);
     const Value *V = S.getValueOperand();
@@ -253,14 +262,14 @@ uint64_t CostModel::storedBytes(const Value *V, uint64_t StoreCost) const {
 }
 
 uint64_t CostModel::sfrRead(const CallBase &Call) const {
-    if (const Instruction *W = inPlaceWriteOf(Call); W && isSingleBitOp(*inPlaceUpdate(*W)))
-        return get("bit.rmw");
+    if (Optional<uint64_t> Bit = bitUpdate(Call))
+        return *Bit;
     uint64_t Indirect = isa<ConstantInt>(Call.getArgOperand(0)) ? 0 : get("ptr.setup");
     return get("sfr.read") + Indirect;
 }
 
 uint64_t CostModel::sfrWrite(const CallBase &Call) const {
-    if (inPlaceUpdate(Call))
+    if (inPlaceUpdate(Call) || singleBitUpdate(Call))
         return 0;
     uint64_t Indirect = isa<ConstantInt>(Call.getArgOperand(0)) ? 0 : get("ptr.setup");
     return storedBytes(Call.getArgOperand(1), get("sfr.write")) + Indirect;

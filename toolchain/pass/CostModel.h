@@ -51,6 +51,7 @@ private:
     bool isFirmwareCall(const llvm::CallBase &Call) const;
 
     uint64_t logic(const llvm::BinaryOperator &Op) const;
+    llvm::Optional<uint64_t> bitUpdate(const llvm::Instruction &I) const;
     uint64_t shift(const llvm::BinaryOperator &Op) const;
     uint64_t compare(const llvm::Instruction &Cmp) const;
     uint64_t extend(const llvm::Instruction &I, llvm::StringRef Key) const;

@@ -2,6 +2,8 @@
 
 #include "Runtime.h"
 
+#include "llvm/ADT/Optional.h"
+#include "llvm/ADT/SmallVector.h"
 #include "llvm/IR/Constants.h"
 #include "llvm/IR/Instructions.h"
 #include "llvm/Support/MathExtras.h"
@@ -48,31 +50,103 @@ const BinaryOperator *inPlaceUpdate(const Instruction &Write) {
     return nullptr;
 }
 
-const Instruction *inPlaceWriteOf(const Instruction &Read) {
-    if (!Read.hasOneUse())
-        return nullptr;
-    auto *Op = dyn_cast<BinaryOperator>(Read.user_back());
-    if (!Op || !Op->hasOneUse())
-        return nullptr;
-    auto *Write = cast<Instruction>(Op->user_back());
-    return inPlaceUpdate(*Write) == Op ? Write : nullptr;
-}
+namespace {
 
-bool isInPlaceOp(const BinaryOperator &Op) {
-    return Op.hasOneUse() && inPlaceUpdate(*cast<Instruction>(Op.user_back())) == &Op;
-}
-
-bool isSingleBitOp(const BinaryOperator &Op) {
-    auto *C = dyn_cast<ConstantInt>(Op.getOperand(1));
-    if (!C || !Op.getType()->isIntegerTy(8))
-        return false;
-    uint64_t Mask = C->getZExtValue();
-    switch (Op.getOpcode()) {
-    case Instruction::Or:
-    case Instruction::Xor: return isPowerOf2_64(Mask);
-    case Instruction::And: return isPowerOf2_64(~Mask & 0xFF);
-    default: return false;
+// The value a byte expression of a self-update yields when every read of the
+// location returns X; None if it is not such an expression.
+Optional<uint8_t> evaluate(const Value *V, const Value *Location, const BasicBlock *BB, uint8_t X,
+                           SmallVectorImpl<const Instruction *> *Reads) {
+    if (auto *C = dyn_cast<ConstantInt>(V))
+        return uint8_t(C->getZExtValue());
+    auto *I = dyn_cast<Instruction>(V);
+    if (!I || !I->getType()->isIntegerTy(8) || !I->hasOneUse() || I->getParent() != BB)
+        return None;
+    if (isRead(I, Location)) {
+        if (Reads)
+            Reads->push_back(I);
+        return X;
     }
+    auto *Op = dyn_cast<BinaryOperator>(I);
+    if (!Op)
+        return None;
+    Optional<uint8_t> A = evaluate(Op->getOperand(0), Location, BB, X, Reads);
+    Optional<uint8_t> B = A ? evaluate(Op->getOperand(1), Location, BB, X, Reads) : None;
+    if (!B)
+        return None;
+    switch (Op->getOpcode()) {
+    case Instruction::And: return uint8_t(*A & *B);
+    case Instruction::Or: return uint8_t(*A | *B);
+    case Instruction::Xor: return uint8_t(*A ^ *B);
+    case Instruction::Shl: return *B < 8 ? Optional<uint8_t>(uint8_t(*A << *B)) : None;
+    case Instruction::LShr: return *B < 8 ? Optional<uint8_t>(uint8_t(*A >> *B)) : None;
+    default: return None;
+    }
+}
+
+// The update as a function of the old byte, for all 256 values.
+bool updateTable(const Instruction &Write, uint8_t (&F)[256]) {
+    Access A;
+    if (!asAccess(Write, A) || !A.Stored || !A.Stored->getType()->isIntegerTy(8))
+        return false;
+    SmallVector<const Instruction *, 2> Reads;
+    for (unsigned X = 0; X < 256; ++X) {
+        Optional<uint8_t> Y = evaluate(A.Stored, A.Location, Write.getParent(), X, X ? nullptr : &Reads);
+        if (!Y || Reads.empty())
+            return false;
+        F[X] = *Y;
+    }
+    return true;
+}
+
+bool isSingleBitWrite(const Instruction &Write) {
+    uint8_t F[256];
+    if (!updateTable(Write, F))
+        return false;
+    auto all = [&](auto Expected) {
+        for (unsigned X = 0; X < 256; ++X)
+            if (F[X] != uint8_t(Expected(X)))
+                return false;
+        return true;
+    };
+    uint8_t Set = F[0], Clear = uint8_t(~F[255]), Toggle = F[0];
+    return (isPowerOf2_32(Set) && all([&](unsigned X) { return X | Set; })) ||
+           (isPowerOf2_32(Clear) && all([&](unsigned X) { return X & ~Clear; })) ||
+           (isPowerOf2_32(Toggle) && all([&](unsigned X) { return X ^ Toggle; }));
+}
+
+// Follows single uses up to the write they feed, in the same block.
+const Instruction *fedWrite(const Instruction &I) {
+    const Instruction *Cur = &I;
+    for (unsigned Depth = 0; Depth < 16 && Cur->hasOneUse(); ++Depth) {
+        auto *User = cast<Instruction>(Cur->user_back());
+        Access A;
+        if (User->getParent() != I.getParent())
+            return nullptr;
+        if (asAccess(*User, A) && A.Stored == Cur)
+            return User;
+        Cur = User;
+    }
+    return nullptr;
+}
+
+} // namespace
+
+const Instruction *singleBitUpdate(const Instruction &I) {
+    Access A;
+    const Instruction *Write = asAccess(I, A) && A.Stored ? &I : fedWrite(I);
+    return Write && isSingleBitWrite(*Write) ? Write : nullptr;
+}
+
+const Instruction *firstRead(const Instruction &Write) {
+    Access A;
+    asAccess(Write, A);
+    SmallVector<const Instruction *, 2> Reads;
+    evaluate(A.Stored, A.Location, Write.getParent(), 0, &Reads);
+    const Instruction *First = Reads.front();
+    for (const Instruction *Read : Reads)
+        if (Read->comesBefore(First))
+            First = Read;
+    return First;
 }
 
 bool isBitTest(const BinaryOperator &And) {

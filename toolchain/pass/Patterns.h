@@ -22,13 +22,15 @@ bool asAccess(const llvm::Instruction &I, Access &Out);
 // For a write of op(read(L), x) to the same L, in one block, with the read and
 // op used only there: the op. Null otherwise.
 const llvm::BinaryOperator *inPlaceUpdate(const llvm::Instruction &Write);
-// The write of the in-place update that Read starts, or null.
-const llvm::Instruction *inPlaceWriteOf(const llvm::Instruction &Read);
-// The op is the middle of an in-place update.
-bool isInPlaceOp(const llvm::BinaryOperator &Op);
 
-// and/or/xor of an 8-bit value with a constant that changes exactly one bit.
-bool isSingleBitOp(const llvm::BinaryOperator &Op);
+// A write of one byte computed only from reads of the same location and
+// constants, through single-use and/or/xor/shifts in its block (how clang
+// expands LATCbits.LATC0 = 1 or LATCbits.LATC0 ^= 1), that sets, clears or
+// toggles one bit: one BSF/BCF/BTG. For such a write or any read or op of it:
+// the write; null otherwise.
+const llvm::Instruction *singleBitUpdate(const llvm::Instruction &I);
+// The first read of that update, which carries its cost.
+const llvm::Instruction *firstRead(const llvm::Instruction &Write);
 // "x & (1 << k)" whose only users compare it with 0 for (in)equality.
 bool isBitTest(const llvm::BinaryOperator &And);
 // The bit test reads its operand straight from memory or an SFR, so the

@@ -7,6 +7,7 @@
 #include "Runtime.h"
 #include "SfrLowering.h"
 #include "SpinLoops.h"
+#include "WaitLoops.h"
 
 #include "llvm/IR/Module.h"
 #include "llvm/Passes/PassBuilder.h"
@@ -53,8 +54,10 @@ struct Pic18Pass : PassInfoMixin<Pic18Pass> {
         for (Function *F : Functions)
             SfrLowering(Rt).run(*F);
         for (Function *F : Functions) {
-            if (!Costs.overrideOf(*F)) // a fixed-cost function's callers pay for it
+            if (!Costs.overrideOf(*F)) { // a fixed-cost function's callers pay for it
+                separateWaitLoops(*F);
                 chargeCycles(*F, Costs, Rt, findSpinLoops(*F, Costs, Rt));
+            }
             removeCostOnlyCalls(*F);
         }
         return PreservedAnalyses::none();

@@ -25,7 +25,7 @@ bool hasConstantArg(const CallBase &Call) { return isa<ConstantInt>(Call.getArgO
 
 // Reads and cycle-only calls are allowed; anything that writes, calls firmware
 // or reaches memory through the dynamic stub is not.
-bool isSideEffectFree(const Instruction &I) {
+bool isPure(const Instruction &I) {
     if (auto *Load = dyn_cast<LoadInst>(&I))
         return !Load->isAtomic();
     if (auto *Call = dyn_cast<CallBase>(&I)) {
@@ -45,8 +45,6 @@ bool isSideEffectFree(const Instruction &I) {
 Optional<uint64_t> blockCost(const BasicBlock &BB, const CostModel &Costs) {
     uint64_t Sum = 0;
     for (const Instruction &I : BB) {
-        if (!isSideEffectFree(I))
-            return None;
         Cost C = Costs.of(I);
         if (C.Count)
             return None;
@@ -78,7 +76,7 @@ Optional<SpinLoop> analyse(Loop &L, LoopInfo &LI, const CostModel &Costs) {
     SpinLoop Result;
     for (BasicBlock *BB : Order) {
         Optional<uint64_t> Own = blockCost(*BB, Costs);
-        if (!Own)
+        if (!Own || !isSideEffectFree(*BB))
             return None;
         uint64_t Exit = CostOnEntry.lookup(BB) + *Own;
         Done.insert(BB);
@@ -102,6 +100,10 @@ Optional<SpinLoop> analyse(Loop &L, LoopInfo &LI, const CostModel &Costs) {
 }
 
 } // namespace
+
+bool isSideEffectFree(const BasicBlock &BB) {
+    return all_of(BB, isPure);
+}
 
 SpinLoops findSpinLoops(Function &F, const CostModel &Costs, Runtime &Rt) {
     DominatorTree DT(F);

@@ -17,6 +17,10 @@ namespace pic18 {
 class CostModel;
 class Runtime;
 
+// Only reads, cycle-only calls and computation: nothing an iteration could
+// leave behind.
+bool isSideEffectFree(const llvm::BasicBlock &BB);
+
 // Loop header -> its descriptor.
 using SpinLoops = llvm::DenseMap<llvm::BasicBlock *, llvm::GlobalVariable *>;
 
