@@ -308,7 +308,7 @@ bool Bus::frame_at_once(uint64_t t) {
     int w = *std::min_element(starters.begin(), starters.end(), levels_less);
     const std::vector<Bit> &bits = nodes_[w].tx_bits();
     uint64_t sof = nodes_[w].cell_start() + bit_ns_;
-    if (!clean_span(sof, bits))
+    if (!clean_span(t, sof, bits))
         return false;
     std::vector<size_t> lost_at(nodes_.size(), 0);
     for (int s : starters) {
@@ -338,11 +338,11 @@ bool Bus::frame_at_once(uint64_t t) {
     return true;
 }
 
-// No fault touches the frame: no change of connection or stuck level, no
-// flipped sample, an ACK allowed in its slot.
-bool Bus::clean_span(uint64_t sof, const std::vector<Bit> &bits) const {
+// No fault touches the frame: no change of connection or stuck level from
+// the decision at `now` to its end, no flipped sample, an ACK allowed in its slot.
+bool Bus::clean_span(uint64_t now, uint64_t sof, const std::vector<Bit> &bits) const {
     uint64_t end = sof + bits.size() * bit_ns_;
-    if (next_change_after(sof) < end)
+    if (next_change_after(now + 1) < end)
         return false;
     uint64_t sample0 = nodes_.front().sample_time() + bit_ns_;
     for (size_t i = 0; i < bits.size(); ++i) {

@@ -76,7 +76,7 @@ private:
     bool seen_by(const Node &n, uint64_t t) const;
     bool flipped(int node, uint64_t t) const;
     bool frame_at_once(uint64_t t);
-    bool clean_span(uint64_t sof, const std::vector<Bit> &bits) const;
+    bool clean_span(uint64_t now, uint64_t sof, const std::vector<Bit> &bits) const;
 
     uint64_t bit_ns_;
     uint64_t now_ = 0;

@@ -52,6 +52,7 @@ TEST(CanBus, FrameAtOnceMatchesBitByBit) {
              {"bitflip:t=3.1ms:node=1", "noack:from=6ms:to=7ms"},
              {"disconnect:node=2:from=2ms:to=9ms"},
              {"stuck-dominant:from=4ms:to=4.2ms"},
+             {"disconnect:node=1:from=1001900ns:to=5ms", "stuck-dominant:from=7001900ns:to=7010us"},
              {"babble:node=1:id=0x050:data=11:from=10ms:to=12ms"}}) {
         Outcome fast = traffic(specs, true), slow = traffic(specs, false);
         EXPECT_EQ(fast.events, slow.events) << specs.size();
