@@ -49,6 +49,7 @@ TEST(CanBus, FrameAtOnceMatchesBitByBit) {
     for (const auto &specs : std::vector<std::vector<std::string>>{
              {},
              {"bitflip:p=2e-3:seed=5"},
+             {"bitflip:p=3e-2:seed=3:node=0:to=15ms"}, // node 0 to error-passive or bus-off
              {"bitflip:t=3.1ms:node=1", "noack:from=6ms:to=7ms"},
              {"disconnect:node=2:from=2ms:to=9ms"},
              {"stuck-dominant:from=4ms:to=4.2ms"},
@@ -59,6 +60,7 @@ TEST(CanBus, FrameAtOnceMatchesBitByBit) {
         EXPECT_EQ(fast.candump, slow.candump);
         EXPECT_EQ(fast.c1, slow.c1);
         EXPECT_FALSE(fast.candump.empty());
+        EXPECT_EQ(fast.c0, slow.c0);
     }
 }
 
