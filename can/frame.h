@@ -54,7 +54,8 @@ inline constexpr int kIntermissionBits = 3;
 int worst_case_bits_with_intermission(int dlc, bool extended, bool remote = false);
 
 // The shortest time from a frame's SOF to its receivers' valid instant (the
-// 6th EOF bit): a remote or empty standard frame without stuff bits, 43 bits.
+// 6th EOF bit): 43 bits, for a 44-bit standard remote frame without stuff bits
+// (0x084 with DLC 8 is one; a data frame with DLC 0 always has a stuff bit).
 inline constexpr int kMinDeliveryBits = 43;
 
 // Bit positions after SOF that the standard and extended headers end at.

@@ -71,6 +71,19 @@ TEST(CanFrame, ExtendedAndRemoteLengths) {
     EXPECT_EQ(header_and_data_bits(r).size(), 19u);
 }
 
+// The shortest frame sets Bus::min_frame_latency_ns(): valid 43 bits after SOF.
+TEST(CanFrame, ShortestFrame) {
+    Frame r;
+    r.id = 0x084;
+    r.remote = true;
+    r.dlc = 8;
+    EXPECT_EQ(stuff_bit_count(r), 0);
+    EXPECT_EQ(frame_length_bits(r) - 1, kMinDeliveryBits);
+    Frame empty; // IDE, r0 and DLC 0000 after a dominant RTR: six dominant bits
+    for (empty.id = 0; empty.id <= 0x7FF; ++empty.id)
+        ASSERT_GE(stuff_bit_count(empty), 1);
+}
+
 TEST(CanFrame, ArbitrationFieldTags) {
     Frame s = std_frame(0x555, {});
     auto b = frame_bits(s); // 0x555 alternates: no stuff bits in the header
