@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace can;
 
 namespace {
@@ -42,8 +44,8 @@ TEST(CanFrame, EightByteFramesAgainstTheFormula) {
 
 // §7.2's bound, 135 bits with intermission for 8 bytes, needs a stuff bit
 // every 4 bits from SOF to the CRC's end, which the fixed IDE/r0/DLC bits
-// forbid: an exhaustive search over ID and data finds 22 stuff bits at most
-// (docs/can-bus.md), reached by this frame.
+// forbid: the exhaustive search below finds no frame with 23, and this one
+// has 22.
 TEST(CanFrame, WorstCaseStandardFrame) {
     EXPECT_EQ(worst_case_bits_with_intermission(8, false), 135);
     EXPECT_EQ(worst_case_bits_with_intermission(0, false), 55);
@@ -52,6 +54,75 @@ TEST(CanFrame, WorstCaseStandardFrame) {
     EXPECT_EQ(stuff_bit_count(f), 22);
     EXPECT_EQ(frame_length_bits(f) + kIntermissionBits, 133);
     EXPECT_LE(frame_length_bits(f) + kIntermissionBits, worst_case_bits_with_intermission(8, false));
+}
+
+namespace {
+// Branch and bound over the 75 free bits (ID, data) of 8-byte standard data
+// frames: from a run of k equal bits, r more bits hold at most
+// (r - (5 - k)) / 4 + 1 stuff bits, CRC included.  Returns the most stuff
+// bits any frame reaching `target` or more has, or less if none does.
+struct StuffSearch {
+    int target, best = 0;
+    std::vector<bool> bits;
+    static constexpr int kFree = 83; // SOF .. last data bit
+    static int bound(int remaining, int run) {
+        int need = 5 - run;
+        return remaining < need ? 0 : (remaining - need) / 4 + 1;
+    }
+    static bool fixed(int pos, bool &level) {
+        // SOF, RTR, IDE, r0 dominant; DLC = 1000
+        static const std::pair<int, bool> f[] = {{0, false}, {12, false}, {13, false}, {14, false},
+                                                {15, true},  {16, false}, {17, false}, {18, false}};
+        for (auto [p, l] : f)
+            if (p == pos) {
+                level = l;
+                return true;
+            }
+        return false;
+    }
+    void leaf() {
+        Frame f;
+        for (int i = 0; i < 11; ++i)
+            f.id = (f.id << 1) | bits[1 + i];
+        f.dlc = 8;
+        for (int i = 0; i < 64; ++i)
+            f.data[i / 8] = static_cast<uint8_t>((f.data[i / 8] << 1) | bits[19 + i]);
+        best = std::max(best, stuff_bit_count(f));
+    }
+    void dfs(int pos, int run, bool last, int stuffed) {
+        if (stuffed + bound(kFree - pos + 15, run) < std::max(target, best + 1))
+            return;
+        if (pos == kFree) {
+            leaf();
+            return;
+        }
+        bool level;
+        bool forced = fixed(pos, level);
+        for (int option = 0; option < (forced ? 1 : 2); ++option) {
+            bool b = forced ? level : (option == 0 ? last : !last);
+            int r = b == last ? run + 1 : 1, s = stuffed;
+            bool l = b;
+            if (r == 5) {
+                ++s;
+                l = !b;
+                r = 1;
+            }
+            bits.push_back(b);
+            dfs(pos + 1, r, l, s);
+            bits.pop_back();
+        }
+    }
+};
+} // namespace
+
+// The 22 of WorstCaseStandardFrame is the maximum: no frame reaches 23.
+TEST(CanFrame, NoEightByteStandardFrameHasMoreThan22StuffBits) {
+    StuffSearch s{23};
+    s.dfs(0, 0, true, 0);
+    EXPECT_LT(s.best, 23);
+    StuffSearch found{22}; // and the search does find the 22
+    found.dfs(0, 0, true, 0);
+    EXPECT_EQ(found.best, 22);
 }
 
 TEST(CanFrame, ExtendedAndRemoteLengths) {
