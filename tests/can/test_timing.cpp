@@ -194,3 +194,35 @@ TEST(CanTiming, StuffBitAfterTheCrcsLastBit) {
         EXPECT_TRUE(b.errors.empty());
     }
 }
+
+// A flip seen by one receiver only, in the data field: its CRC fails, it
+// withholds nothing (the others acknowledge) and flags after the ACK
+// delimiter; the transmitter reads that flag in EOF as a bit error, the other
+// receiver as a form error, and the frame is sent again, received once.
+TEST(CanTiming, CrcErrorAtOneReceiverMakesTheFrameRepeat) {
+    Bus bus(kBit);
+    TestNode a, b, c;
+    bus.attach(a);
+    bus.attach(b);
+    bus.attach(c);
+    Frame f = frame(0x123, {0xDE, 0xAD, 0xBE, 0xEF});
+    bus.add_fault(BitFlipAt{kSof + 25 * kBit, 1}); // inside 0xDE, no stuff bit near
+    send(bus, 0, a, f, 0);
+    bus.advance_to(1000000);
+    const uint64_t ack_delim = 34 + 32 + 2 + 2; // bit index after SOF
+    ASSERT_EQ(b.errors.size(), 1u);
+    EXPECT_EQ(b.errors[0], std::make_pair(kSof + (ack_delim + 1) * kBit, ErrorType::Crc));
+    ASSERT_EQ(a.errors.size(), 1u);
+    EXPECT_EQ(a.errors[0], std::make_pair(kSof + (ack_delim + 2) * kBit, ErrorType::Bit));
+    ASSERT_EQ(c.errors.size(), 1u);
+    EXPECT_EQ(c.errors[0], std::make_pair(kSof + (ack_delim + 2) * kBit, ErrorType::Form));
+    EXPECT_EQ(b.received.size(), 1u);
+    EXPECT_EQ(c.received.size(), 1u);
+    EXPECT_EQ(a.transmitted.size(), 1u);
+    // b: +1 for the CRC error, +8 because the others' flags, one bit behind
+    // its own, make the first bit after its flag dominant (rule 2), -1 for
+    // the repeat.  a: +8 for its bit error, -1 for its success.
+    EXPECT_EQ(bus.counters(1).rec, 8);
+    EXPECT_EQ(bus.counters(2).rec, 0);
+    EXPECT_EQ(bus.counters(0).tec, 7);
+}
