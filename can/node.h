@@ -80,7 +80,6 @@ public:
     uint64_t wake_at() const { return wake_at_; }
 
     Mode mode() const { return mode_; }
-    const ErrorCounters &errors() const { return ec_; }
     bool starting() const { return mode_ == Mode::Frame && transmitting_ && tx_pos_ == 0; }
     const std::vector<Bit> &tx_bits() const { return tx_; }
     const Frame &tx_frame() const { return tx_frame_; }
