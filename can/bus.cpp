@@ -136,7 +136,6 @@ void Bus::run(uint64_t limit) {
         release(t);
         step(t);
         engine_ = std::max(engine_, t + 1); // a frame at once moves it further
-
     }
 }
 

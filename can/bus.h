@@ -36,7 +36,8 @@ public:
     // next_frame() at each chance to send until it answers none.
     void frame_ready(int node, uint64_t when);
 
-    // Runs the bus to `t`: every callback due by then is made, in time order.
+    // Runs the bus to `t` (an earlier t does nothing): every callback due by
+    // then is made, in time order.
     void advance_to(uint64_t t);
     uint64_t now() const { return now_; }
     // No callback happens before this time (kForever if none is coming).
