@@ -31,6 +31,7 @@ const llvm::BinaryOperator *inPlaceUpdate(const llvm::Instruction &Write);
 const llvm::Instruction *singleBitUpdate(const llvm::Instruction &I);
 // The first read of that update, which carries its cost.
 const llvm::Instruction *firstRead(const llvm::Instruction &Write);
+
 // "x & (1 << k)" whose only users compare it with 0 for (in)equality.
 bool isBitTest(const llvm::BinaryOperator &And);
 // The bit test reads its operand straight from memory or an SFR, so the
