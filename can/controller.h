@@ -29,8 +29,9 @@ const char *name(ErrorState s);
 class Controller {
 public:
     virtual ~Controller() = default;
-    // Asked at each chance to start a frame: the frame to send next, if any.
-    // The same frame is offered again after a lost arbitration or an error.
+    // Asked at each chance to start a frame: the frame to send next, if any,
+    // as of `now` (in lock-step the MCU may have run past it).  The same frame
+    // is offered again after a lost arbitration or an error.
     virtual std::optional<Frame> next_frame(uint64_t now) = 0;
     virtual void on_arbitration_lost(uint64_t /*when*/) {}
     virtual void on_error(uint64_t /*when*/, ErrorType /*type*/, bool /*transmitting*/) {}
