@@ -41,9 +41,19 @@ Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
 
 Mcu::~Mcu() = default;
 
-uint8_t Mcu::rt_read(void *ctx, uint16_t addr) { return static_cast<Mcu *>(ctx)->bus_.read(addr); }
+// A constant address is checked by the pass; one computed at run time
+// (__pic18_sfr[i]) is checked here.
+uint8_t Mcu::rt_read(void *ctx, uint16_t addr) {
+    if (addr < SfrBus::kBase || addr >= PIC18_DATA_SIZE)
+        rt_fault(ctx, "SFR read at a computed address outside 0xF00..0xFFF");
+    return static_cast<Mcu *>(ctx)->bus_.read(addr);
+}
 
-void Mcu::rt_write(void *ctx, uint16_t addr, uint8_t value) { static_cast<Mcu *>(ctx)->bus_.write(addr, value); }
+void Mcu::rt_write(void *ctx, uint16_t addr, uint8_t value) {
+    if (addr < SfrBus::kBase || addr >= PIC18_DATA_SIZE)
+        rt_fault(ctx, "SFR write at a computed address outside 0xF00..0xFFF");
+    static_cast<Mcu *>(ctx)->bus_.write(addr, value);
+}
 
 void Mcu::rt_sync(void *ctx) { static_cast<Mcu *>(ctx)->core_.sync(); }
 

@@ -18,6 +18,8 @@ fil_firmware(priorities priorities.c)
 fil_firmware(lost lost.c)
 fil_firmware(lost_short lost.c DEFINES ISR_DELAY=100)
 fil_firmware(instance_state instance_state.c)
+fil_firmware(bad_pointer_absolute bad_pointer.c DEFINES ABSOLUTE)
+fil_firmware(bad_pointer_outside bad_pointer.c)
 
 add_executable(test_fil test_timer0_fil.cpp test_interrupts_fil.cpp)
 target_link_libraries(test_fil PRIVATE pic18periph GTest::gtest_main)

@@ -123,3 +123,25 @@ TEST(FirmwareInstances, TwentyInstancesOfOneFirmware) {
     for (int i = 0; i < 20; ++i)
         EXPECT_EQ(mcus[i]->bus().get(sfr::LATB), i + 1) << "instance " << i;
 }
+
+namespace {
+
+std::string fault_of(const char *fw) {
+    Mcu m(config(), firmware(fw));
+    try {
+        m.run_until(1000);
+    } catch (const SimError &e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST(FirmwareFaults, PointerFromADataAddressIsReported) {
+    EXPECT_NE(fault_of("bad_pointer_absolute").find("pointer made from a PIC18 data address"), std::string::npos);
+}
+
+TEST(FirmwareFaults, PointerOutsideSfrSpaceIsReported) {
+    EXPECT_NE(fault_of("bad_pointer_outside").find("outside SFR space"), std::string::npos);
+}

@@ -35,11 +35,20 @@ static void check_sfr(long off, uint32_t size) {
         __pic18_rt->fault(__pic18_rt->ctx, "SFR access through a pointer of unsupported width");
 }
 
+/* A pointer made from a PIC18 data address ((volatile char *)0xF80) is no
+ * host address: stop with a clear fault instead of a segmentation fault. */
+static void check_host_pointer(const volatile void *p) {
+    if ((uintptr_t)p < 0x10000u)
+        __pic18_rt->fault(__pic18_rt->ctx, "access through a pointer made from a PIC18 data address: "
+                                           "take the address of the register by name (&PORTB) instead");
+}
+
 /* Multi-byte SFR accesses go low byte first on reads and high byte first on
  * writes, the order XC8 uses for TMR1/TMR3/ADRES (see docs/architecture.md). */
 uint64_t __pic18_dyn_load(const volatile void *p, uint32_t size) {
     long off = sfr_offset(p);
     if (off < 0) {
+        check_host_pointer(p);
         switch (size) {
         case 1: return *(const volatile uint8_t *)p;
         case 2: return *(const volatile uint16_t *)p;
@@ -57,6 +66,7 @@ uint64_t __pic18_dyn_load(const volatile void *p, uint32_t size) {
 void __pic18_dyn_store(volatile void *p, uint64_t value, uint32_t size) {
     long off = sfr_offset(p);
     if (off < 0) {
+        check_host_pointer(p);
         switch (size) {
         case 1: *(volatile uint8_t *)p = (uint8_t)value; return;
         case 2: *(volatile uint16_t *)p = (uint16_t)value; return;
