@@ -70,6 +70,22 @@ void text_usart(std::ostream &out, Mcu &m) {
             << ", overruns " << u.overruns << "\n";
 }
 
+// A TAD under 1.6 us still converts here, but the part's result would be unreliable.
+void text_adc(std::ostream &out, Mcu &m) {
+    const Adc &a = m.adc();
+    if (!a.conversions())
+        return;
+    out << "  A/D: " << a.conversions() << " conversions";
+    if (a.tad_too_short())
+        out << "; warning: " << a.tad_too_short() << " with TAD below 1.6 us (unreliable on the part)";
+    out << "\n";
+}
+
+std::string json_adc(Mcu &m) {
+    return ",\"adc\":{\"conversions\":" + std::to_string(m.adc().conversions()) +
+           ",\"tad_too_short\":" + std::to_string(m.adc().tad_too_short()) + "}";
+}
+
 void text_far_end(std::ostream &out, const FarEndFigures &f) {
     out << "USART pty " << f.pty << " ("
         << (f.baud > 0 ? fmt("%.0f Bd", f.baud) : std::string("at the firmware's rate")) << "): host sent "
@@ -100,6 +116,7 @@ void text_mcu(std::ostream &out, Mcu &m, const RunFigures &run) {
     text_isrs(out, m);
     text_lost(out, m);
     text_usart(out, m);
+    text_adc(out, m);
     out << "  spin fast-forward skipped " << m.spin_skipped_cycles() << " cycles ("
         << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(run.cycles))
         << "% of the run)\n";
@@ -159,7 +176,7 @@ void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
                 out << (first ? "" : ",") << quoted(InterruptController::name(static_cast<Irq>(k))) << ":" << n;
                 first = false;
             }
-        out << "}" << json_usart(m) << ",\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
+        out << "}" << json_usart(m) << json_adc(m) << ",\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
             << (m.main_returned() ? std::to_string(m.main_returned_at()) : "null") << ",\"unimplemented_sfr\":{";
         first = true;
         for (const auto &[addr, n] : m.bus().unimplemented_accesses()) {

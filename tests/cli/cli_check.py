@@ -93,6 +93,19 @@ def help_lists_options(sim):
     print("ok: --help lists every option")
 
 
+def adc_diagnostic(sim, fw, wanted_short):
+    r = run([sim, fw, "--cycles", "20000", "--json"])
+    if r.returncode != 0:
+        fail(r.stderr)
+    adc = json.loads(r.stdout)["mcus"][0]["adc"]
+    if adc["conversions"] == 0 or (adc["tad_too_short"] > 0) != (wanted_short == "short"):
+        fail(f"adc figures {adc}, wanted TAD {wanted_short}")
+    text = run([sim, fw, "--cycles", "20000"]).stdout
+    if (("TAD below 1.6 us" in text) != (wanted_short == "short")):
+        fail("text summary: " + text)
+    print("ok:", adc)
+
+
 def main():
     check, sim, *args = sys.argv[1:]
     if check == "error":
@@ -102,6 +115,8 @@ def main():
         same_with_and_without_ff(sim, args[0])
     elif check == "deterministic":
         two_runs_identical(sim, args[0])
+    elif check == "adc":
+        adc_diagnostic(sim, args[0], args[1])
     elif check == "help":
         help_lists_options(sim)
     elif check == "summary":
