@@ -21,11 +21,18 @@ fil_firmware(instance_state instance_state.c)
 fil_firmware(bad_pointer_absolute bad_pointer.c DEFINES ABSOLUTE)
 fil_firmware(bad_pointer_outside bad_pointer.c)
 
+# gtest_discover_tests cannot give a test two labels; the names gtest_add_tests
+# finds by scanning the sources at configure time can have both.
+function(fil_tests target)
+  gtest_add_tests(TARGET ${target} SOURCES ${ARGN} TEST_LIST found)
+  set_tests_properties(${found} PROPERTIES LABELS "fil;timing")
+endfunction()
+
 add_executable(test_fil test_timer0_fil.cpp test_interrupts_fil.cpp)
 target_link_libraries(test_fil PRIVATE pic18periph GTest::gtest_main)
 target_compile_definitions(test_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_fil ${fil_firmware})
-gtest_discover_tests(test_fil PROPERTIES LABELS "fil;timing")
+fil_tests(test_fil test_timer0_fil.cpp test_interrupts_fil.cpp)
 
 # Timer1, Timer2, A/D and the analog multiplexer.
 fil_firmware(t1_16bit t1_16bit.c)
@@ -48,7 +55,7 @@ add_dependencies(test_analog_fil fil_t1_16bit fil_t1_toggle fil_t1_toggle_8
   fil_t2_toggle fil_t2_toggle_4_10 fil_t2_toggle_16_16
   fil_t2_toggle_4_3 fil_adc_poll fil_adc_poll_rc fil_adc_poll_2tosc fil_adc_poll_8tosc fil_adc_poll_32tosc
   fil_adc_mux)
-gtest_discover_tests(test_analog_fil PROPERTIES LABELS "fil;timing")
+fil_tests(test_analog_fil test_analog_fil.cpp)
 
 # USART: echo through a pseudo-terminal, overrun, baud mismatch.
 fil_firmware(usart_echo usart_echo.c)
@@ -59,4 +66,4 @@ add_executable(test_usart_fil test_usart_fil.cpp)
 target_link_libraries(test_usart_fil PRIVATE pic18periph GTest::gtest_main)
 target_compile_definitions(test_usart_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_usart_fil fil_usart_echo fil_usart_overrun fil_usart_tx_ready fil_usart_isr_echo)
-gtest_discover_tests(test_usart_fil PROPERTIES LABELS "fil;timing")
+fil_tests(test_usart_fil test_usart_fil.cpp)
