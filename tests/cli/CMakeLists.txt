@@ -27,6 +27,7 @@ cli_test(without_pass error ${sim} 1 "not compiled with the pic18sim pass"
           $<TARGET_FILE:cli_not_firmware> --cycles 10)
 cli_test(foreign_arch error ${sim} 1 "built for another architecture" ${CMAKE_CURRENT_BINARY_DIR}/aarch64.o --cycles 10)
 cli_test(summary summary ${sim} ${fil}/fil_t0_toggle.so)
+cli_test(demo_summary summary ${sim} ${PROJECT_BINARY_DIR}/firmware/demo.so)
 cli_test(adc_tad_too_short adc ${sim} ${fil}/fil_adc_poll_2tosc.so short)
 cli_test(adc_tad_valid adc ${sim} ${fil}/fil_adc_poll.so valid)
 cli_test(spin_ff_identical_toggle spin-ff ${sim} ${fil}/fil_t0_toggle.so)
