@@ -27,7 +27,8 @@ Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
       timer1_(core_, bus_, irq_, ports_.pin("RC0"), ports_.pin("RC1")),
       timer2_(core_, bus_, irq_),
       adc_(core_, bus_, irq_, ports_.port('A'), tcy_ps_),
-      usart_(core_, bus_, irq_, ports_.pin("RC6"), ports_.pin("RC7")) {
+      usart_(core_, bus_, irq_, ports_.pin("RC6"), ports_.pin("RC7")),
+      can_(core_, bus_, irq_, tcy_ps_) {
     if (!firmware_)
         return;
     *firmware_->clock() = pic18_clock{0, 0};
@@ -119,6 +120,8 @@ void Mcu::check_fault() {
         fault_ = irq_.fault();
     if (fault_.empty() && !usart_.fault().empty())
         fault_ = usart_.fault();
+    if (fault_.empty() && !can_.fault().empty())
+        fault_ = can_.fault();
     if (!fault_.empty())
         throw SimError(config_.name + ": firmware fault at cycle " + std::to_string(core_.now()) + ": " + fault_);
 }

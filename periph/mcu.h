@@ -3,6 +3,7 @@
 #pragma once
 
 #include "adc.h"
+#include "can_module.h"
 #include "core.h"
 #include "fiber.h"
 #include "firmware.h"
@@ -61,6 +62,8 @@ public:
     // The analog side of AN0..AN4 (RA0-RA3, RA5).
     AnalogNet &an(int channel) { return adc_.an(channel); }
     Usart &usart() { return usart_; }
+    // The CAN module; CANTX/CANRX are RB2/RB3, the bus is a can::Bus (System::enable_can).
+    CanModule &can() { return can_; }
     const FirmwareInstance *firmware() const { return firmware_.get(); }
 
 private:
@@ -86,6 +89,7 @@ private:
     Timer2 timer2_;
     Adc adc_;
     Usart usart_;
+    CanModule can_;
     std::unique_ptr<Fiber> fiber_;
     std::string fault_;
     bool main_returned_ = false;

@@ -11,12 +11,36 @@ Mcu &System::add(McuConfig config, std::shared_ptr<const FirmwareImage> firmware
     return *mcus_.back();
 }
 
+can::Bus &System::enable_can(uint64_t bit_ns) {
+    if (can_)
+        throw SimError("the system has a CAN bus already");
+    if (mcus_.empty())
+        throw SimError("add the MCUs before their CAN bus");
+    can_ = std::make_unique<can::Bus>(bit_ns);
+    for (auto &m : mcus_)
+        m->can().attach(*can_);
+    uint64_t latency = can_->min_frame_latency_ns() * 1000 / mcus_.front()->tcy_ps();
+    window_ = std::max<uint64_t>(1, std::min(window_, latency));
+    return *can_;
+}
+
+// The bus is caught up to now_; the window ends no later than its next
+// callback, so callbacks find every MCU at their cycle.
+uint64_t System::window_end(uint64_t cycle) {
+    uint64_t end = std::min(cycle, now_ + window_);
+    if (!can_ || can_->next_event_time() == can::kForever)
+        return end;
+    return std::min(end, std::max(now_ + 1, mcus_.front()->can().to_cycle(can_->next_event_time())));
+}
+
 void System::run_until(uint64_t cycle) {
     while (now_ < cycle) {
-        uint64_t end = std::min(cycle, now_ + window_);
+        uint64_t end = window_end(cycle);
         for (auto &m : mcus_)
             m->run_until(end);
         now_ = end;
+        if (can_)
+            can_->advance_to(mcus_.front()->can().to_ns(end));
     }
 }
 

@@ -4,6 +4,7 @@
 // are deterministic whatever the host does.
 #pragma once
 
+#include "bus.h"
 #include "mcu.h"
 
 #include <memory>
@@ -22,11 +23,20 @@ public:
     void set_window(uint64_t cycles) { window_ = cycles; }
     uint64_t now() const { return now_; }
 
+    // One CAN bus of `bit_ns` per bit joining the CAN modules of every MCU
+    // added so far (node n = the n-th MCU).  Windows then end at the bus's
+    // events and last no longer than its shortest frame latency.
+    can::Bus &enable_can(uint64_t bit_ns);
+    can::Bus *can_bus() { return can_.get(); }
+
     // Run every MCU to `cycle` (all MCUs share one Fosc).
     void run_until(uint64_t cycle);
 
 private:
+    uint64_t window_end(uint64_t cycle);
+
     std::vector<std::unique_ptr<Mcu>> mcus_;
+    std::unique_ptr<can::Bus> can_;
     uint64_t window_ = kDefaultWindow;
     uint64_t now_ = 0;
 };
