@@ -1,4 +1,5 @@
 // pic18sim: run one or more firmware files on simulated PIC18F258s.
+#include "candump.h"
 #include "options.h"
 #include "recorder.h"
 #include "summary.h"
@@ -45,6 +46,40 @@ PtyLink attach_pty(System &sys, const RunnerOptions &o) {
     return link;
 }
 
+// The CAN bus joining every MCU, its faults and its log.
+struct CanLink {
+    std::unique_ptr<std::ofstream> file;
+    std::unique_ptr<can::CandumpWriter> log;
+    uint64_t frames = 0;
+};
+
+std::unique_ptr<CanLink> attach_can(System &sys, const RunnerOptions &o) {
+    if (!o.can_bit_ns)
+        return nullptr;
+    auto link = std::make_unique<CanLink>();
+    can::Bus &bus = sys.enable_can(*o.can_bit_ns);
+    for (const std::string &spec : o.can_faults) {
+        try {
+            bus.add_fault(can::parse_fault(spec));
+        } catch (const std::invalid_argument &e) {
+            throw UsageError("--can-fault " + spec + ": " + e.what());
+        }
+    }
+    if (!o.can_log.empty()) {
+        link->file = std::make_unique<std::ofstream>(o.can_log);
+        if (!*link->file)
+            throw SimError("cannot write " + o.can_log);
+        link->log = std::make_unique<can::CandumpWriter>(*link->file);
+    }
+    CanLink *l = link.get();
+    bus.on_frame([l](uint64_t t, const can::Frame &f) {
+        ++l->frames;
+        if (l->log)
+            l->log->write(t, f);
+    });
+    return link;
+}
+
 uint64_t run_length(const RunnerOptions &o) {
     if (!o.cycles && !o.seconds)
         return kNever; // --usart-pty: until a signal
@@ -84,6 +119,7 @@ int run(const RunnerOptions &o) {
         sys.add(c, FirmwareImage::load(o.firmware[i]));
     }
     auto recorders = attach_recorders(sys, o);
+    std::unique_ptr<CanLink> can_link = attach_can(sys, o);
     PtyLink link = attach_pty(sys, o);
     uint64_t end = run_length(o);
     double pace = o.pace.value_or(o.usart_pty ? 1.0 : 0.0);
@@ -109,6 +145,11 @@ int run(const RunnerOptions &o) {
         fig.far_end = FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(),
                                     link.pty->dropped()};
     fig.stopped_by_signal = g_stop_requested != 0;
+    if (can_link) {
+        if (can_link->file && !can_link->file->flush())
+            throw SimError("error writing " + o.can_log);
+        fig.can = CanFigures{*o.can_bit_ns, can_link->frames, o.can_log};
+    }
     if (o.json)
         print_json_summary(std::cout, sys, fig);
     else

@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include "faults.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -33,6 +35,15 @@ double parse_pace(const std::string &v) {
     if (v.empty() || *end || errno || !(d >= 0) || !std::isfinite(d))
         throw UsageError("--pace wants a number >= 0 (1 = real time, 0 = as fast as possible), not '" + v + "'");
     return d;
+}
+
+// The bus counts whole nanoseconds per bit.
+uint64_t parse_bitrate(const std::string &v) {
+    double bps = parse_positive("--can-bitrate", v);
+    double ns = 1e9 / bps;
+    if (bps > 1e6 || ns != std::floor(ns))
+        throw UsageError("--can-bitrate wants at most 1000000 bit/s with a whole number of ns per bit, not '" + v + "'");
+    return static_cast<uint64_t>(ns);
 }
 
 // --usart-pty takes an optional PATH: the next argument, unless it is an
@@ -74,6 +85,8 @@ void check(const RunnerOptions &o) {
     if (o.usart_baud && *o.usart_baud > o.fosc_hz / 16)
         throw UsageError("--usart-baud wants at most Fosc/16 (" + std::to_string(static_cast<long long>(o.fosc_hz / 16)) +
                          " at this --fosc), not " + std::to_string(static_cast<long long>(*o.usart_baud)));
+    if (!o.can_bit_ns && (!o.can_faults.empty() || !o.can_log.empty()))
+        throw UsageError("--can-fault and --can-log need --can-bitrate BPS");
     if (o.vcd_path.empty() != o.trace_pins.empty())
         throw UsageError("--vcd FILE and --trace PINS go together");
 }
@@ -113,6 +126,17 @@ RunnerOptions parse_options(const std::vector<std::string> &args) {
             o.usart_baud = parse_positive(a, value());
         else if (a == "--pace")
             o.pace = parse_pace(value());
+        else if (a == "--can-bitrate")
+            o.can_bit_ns = parse_bitrate(value());
+        else if (a == "--can-fault") {
+            o.can_faults.push_back(value());
+            try {
+                can::parse_fault(o.can_faults.back());
+            } catch (const can::FaultSpecError &e) {
+                throw UsageError(e.what());
+            }
+        } else if (a == "--can-log")
+            o.can_log = value();
         else if (a.size() > 1 && a[0] == '-')
             throw UsageError("unknown option '" + a + "' (see --help)");
         else
@@ -128,7 +152,8 @@ const char *usage_text() {
 
 Runs one simulated PIC18F258 per firmware file (built with pic18-cc), all on
 one timeline, and prints a summary: simulated and wall time, simulated cycles
-per second, per-ISR statistics and lost interrupts.
+per second, per-ISR statistics and lost interrupts, and with a CAN bus each
+node's TEC/REC, state and frames.
 
   --cycles N       run N instruction cycles (Tcy) of every MCU (1e9 accepted)
   --seconds S      run S seconds of simulated time
@@ -151,6 +176,16 @@ per second, per-ISR statistics and lost interrupts.
   --pace FACTOR    keep simulated time at FACTOR x wall-clock time (1 = real
                    time, the default with --usart-pty; 0 = as fast as possible,
                    the default otherwise)
+  --can-bitrate BPS
+                   join every MCU's CAN module (CANTX RB2, CANRX RB3) to one
+                   CAN bus at BPS bit/s (at most 1000000, whole ns per bit);
+                   node N is mcuN; BRGCON1-3 must give the same bit time
+  --can-fault SPEC add a fault to the bus (repeatable), e.g. bitflip:t=1.5ms,
+                   bitflip:p=1e-4:seed=7, disconnect:node=1:from=10ms,
+                   noack, babble:node=0:id=0x7FF, stuck-dominant:from=1ms:to=2ms
+                   (grammar: docs/can-bus.md); needs --can-bitrate
+  --can-log FILE   write every frame the bus delivered to FILE in candump
+                   format with simulated time; needs --can-bitrate
   -h, --help       this text
 
 Exit status: 0 on success, 1 on a firmware fault or a bad firmware file,

@@ -27,6 +27,9 @@ struct RunnerOptions {
     std::string usart_pty_link;        // and make this symlink to it
     std::optional<double> usart_baud;  // the far end's baud; unset: the firmware's own rate
     std::optional<double> pace;        // simulated seconds per wall second; 0: unpaced
+    std::optional<uint64_t> can_bit_ns;   // --can-bitrate: one CAN bus joining every MCU
+    std::vector<std::string> can_faults;  // fault SPECs, checked by can::parse_fault
+    std::string can_log;                  // candump log of the bus
     bool help = false;
 };
 

@@ -86,6 +86,45 @@ std::string json_adc(Mcu &m) {
            ",\"tad_too_short\":" + std::to_string(m.adc().tad_too_short()) + "}";
 }
 
+void text_can(std::ostream &out, Mcu &m) {
+    if (!m.can().attached())
+        return;
+    const CanStats &c = m.can().stats();
+    can::Counters k = m.can().counters();
+    out << "  CAN: TEC " << k.tec << ", REC " << k.rec << ", " << can::name(k.state) << "; sent " << c.sent
+        << ", received " << c.received << ", errors " << c.errors << ", lost arbitration " << c.lost_arbitration
+        << ", overflows " << c.overflows << "\n";
+}
+
+std::string json_can(Mcu &m) {
+    if (!m.can().attached())
+        return ",\"can\":null";
+    const CanStats &c = m.can().stats();
+    can::Counters k = m.can().counters();
+    return ",\"can\":{\"tec\":" + std::to_string(k.tec) + ",\"rec\":" + std::to_string(k.rec) +
+           ",\"state\":" + quoted(can::name(k.state)) + ",\"sent\":" + std::to_string(c.sent) +
+           ",\"received\":" + std::to_string(c.received) + ",\"errors\":" + std::to_string(c.errors) +
+           ",\"lost_arbitration\":" + std::to_string(c.lost_arbitration) +
+           ",\"overflows\":" + std::to_string(c.overflows) + "}";
+}
+
+void text_bus(std::ostream &out, System &sys, const CanFigures &f) {
+    const can::Bus::Stats &s = sys.can_bus()->stats();
+    out << "CAN bus " << fmt("%.0f", 1e9 / static_cast<double>(f.bit_ns)) << " bit/s: " << f.frames
+        << " frames delivered (" << s.frames_at_once << " computed at once, " << s.samples
+        << " bit samples taken bit by bit)" << (f.log.empty() ? "" : "; log " + f.log) << "\n";
+}
+
+std::string json_bus(System &sys, const std::optional<CanFigures> &f) {
+    if (!f)
+        return ",\"can_bus\":null";
+    const can::Bus::Stats &s = sys.can_bus()->stats();
+    return ",\"can_bus\":{\"bitrate\":" + fmt("%.0f", 1e9 / static_cast<double>(f->bit_ns)) +
+           ",\"frames\":" + std::to_string(f->frames) + ",\"frames_at_once\":" + std::to_string(s.frames_at_once) +
+           ",\"bit_samples\":" + std::to_string(s.samples) +
+           ",\"log\":" + (f->log.empty() ? std::string("null") : quoted(f->log)) + "}";
+}
+
 void text_far_end(std::ostream &out, const FarEndFigures &f) {
     out << "USART pty " << f.pty << " ("
         << (f.baud > 0 ? fmt("%.0f Bd", f.baud) : std::string("at the firmware's rate")) << "): host sent "
@@ -117,6 +156,7 @@ void text_mcu(std::ostream &out, Mcu &m, const RunFigures &run) {
     text_lost(out, m);
     text_usart(out, m);
     text_adc(out, m);
+    text_can(out, m);
     out << "  spin fast-forward skipped " << m.spin_skipped_cycles() << " cycles ("
         << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(run.cycles))
         << "% of the run)\n";
@@ -143,6 +183,8 @@ void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
         out << "stopped by a signal after " << run.cycles << " cycles\n";
     if (run.far_end)
         text_far_end(out, *run.far_end);
+    if (run.can)
+        text_bus(out, sys, *run.can);
     for (auto &m : mcus)
         text_mcu(out, *m, run);
 }
@@ -156,7 +198,7 @@ void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
         << fmt("%.0f", static_cast<double>(run.cycles) * mcus.size() / run.wall_seconds)
         << ",\"real_time_factor\":" << fmt("%.4f", sim_s / run.wall_seconds)
         << ",\"stopped_by_signal\":" << (run.stopped_by_signal ? "true" : "false") << json_far_end(run.far_end)
-        << ",\"mcus\":[";
+        << json_bus(sys, run.can) << ",\"mcus\":[";
     for (std::size_t i = 0; i < mcus.size(); ++i) {
         Mcu &m = *mcus[i];
         out << (i ? "," : "") << "{\"name\":" << quoted(m.name()) << ",\"firmware\":"
@@ -176,7 +218,7 @@ void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
                 out << (first ? "" : ",") << quoted(InterruptController::name(static_cast<Irq>(k))) << ":" << n;
                 first = false;
             }
-        out << "}" << json_usart(m) << json_adc(m) << ",\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
+        out << "}" << json_usart(m) << json_adc(m) << json_can(m) << ",\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
             << (m.main_returned() ? std::to_string(m.main_returned_at()) : "null") << ",\"unimplemented_sfr\":{";
         first = true;
         for (const auto &[addr, n] : m.bus().unimplemented_accesses()) {

@@ -18,11 +18,19 @@ struct FarEndFigures {
     uint64_t dropped; // bytes the host did not take
 };
 
+// The CAN bus (--can-bitrate).
+struct CanFigures {
+    uint64_t bit_ns;
+    uint64_t frames;     // frames delivered (each once)
+    std::string log;     // the candump file, or empty
+};
+
 struct RunFigures {
     uint64_t cycles;     // per MCU
     double wall_seconds; // host time spent running
     std::optional<FarEndFigures> far_end = std::nullopt;
     bool stopped_by_signal = false;
+    std::optional<CanFigures> can = std::nullopt;
 };
 
 void print_text_summary(std::ostream &out, System &sys, const RunFigures &run);

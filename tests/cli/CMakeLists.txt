@@ -50,3 +50,17 @@ set(pty_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/usart_pty_check.
 add_test(NAME cli_usart_pty_echo_paced COMMAND ${pty_check} timed ${sim} ${fil}/fil_usart_echo.so)
 add_test(NAME cli_usart_pty_echo_sigint COMMAND ${pty_check} signal ${sim} ${fil}/fil_usart_echo.so)
 set_tests_properties(cli_usart_pty_echo_paced cli_usart_pty_echo_sigint PROPERTIES LABELS cli TIMEOUT 60)
+
+# The CAN bus options (--can-bitrate, --can-fault, --can-log) and summary.
+cli_test(can_bus can ${sim} ${fil}/fil_can_tx_eight.so ${fil}/fil_can_rx.so)
+cli_test(can_bad_fault error ${sim} 2 "bad CAN fault \"noack:node=1\": unknown key 'node'"
+          ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 1000000 --can-fault noack:node=1)
+cli_test(can_fault_names_missing_node error ${sim} 2 "names node 3, which is not attached"
+          ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 1000000 --can-fault disconnect:node=3:from=1ms)
+cli_test(can_log_without_bus error ${sim} 2 "--can-fault and --can-log need --can-bitrate BPS"
+          ${fil}/fil_can_tx.so --cycles 10 --can-log x.log)
+cli_test(can_bad_bitrate error ${sim} 2 "--can-bitrate wants at most 1000000 bit/s"
+          ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 3e6)
+cli_test(can_bitrate_mismatch error ${sim} 1 "CAN bit time of 1000000 ps. the bus runs at 2000000 ps"
+          ${fil}/fil_can_tx.so --cycles 100000 --can-bitrate 500000)
+cli_test(can_without_bus error ${sim} 1 "no CAN bus is attached" ${fil}/fil_can_tx.so --cycles 100000)

@@ -87,7 +87,7 @@ def help_lists_options(sim):
     if r.returncode != 0 or r.stderr:
         fail(f"--help: exit {r.returncode}, stderr {r.stderr!r}")
     for opt in ("--cycles", "--seconds", "--fosc", "--vcd", "--trace", "--json", "--no-spin-ff", "--help",
-                "--usart-pty", "--usart-baud", "--pace"):
+                "--usart-pty", "--usart-baud", "--pace", "--can-bitrate", "--can-fault", "--can-log"):
         if opt not in r.stdout:
             fail(f"--help does not mention {opt}")
     print("ok: --help lists every option")
@@ -106,6 +106,49 @@ def adc_diagnostic(sim, fw, wanted_short):
     print("ok:", adc)
 
 
+def candump_frames(log):
+    """The log read by python-can through tests/can/check_candump.py, with
+    whichever Python has it (the Debian python3-can is /usr/bin/python3)."""
+    script = os.path.join(os.path.dirname(__file__), "..", "can", "check_candump.py")
+    for py in (sys.executable, "/usr/bin/python3"):
+        r = run([py, script, log])
+        if r.returncode == 0:
+            return r.stdout.splitlines()
+    return None
+
+
+def can_bus(sim, tx, rx):
+    """Two nodes: the summary's CAN figures (text and JSON), the log read by
+    python-can, and the run repeated identically with a fault."""
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "bus.log")
+        args = [sim, tx, rx, "--cycles", "200000", "--can-bitrate", "1000000", "--can-log", log]
+        r = run(args + ["--json"])
+        if r.returncode != 0:
+            fail(r.stderr)
+        j = json.loads(r.stdout)
+        bus = j["can_bus"]
+        if bus["bitrate"] != 1000000 or bus["frames"] != 8 or bus["log"] != log:
+            fail(f"can_bus {bus}")
+        tx_can, rx_can = j["mcus"][0]["can"], j["mcus"][1]["can"]
+        if tx_can["sent"] != 8 or rx_can["received"] == 0 or tx_can["state"] != "error-active":
+            fail(f"per-MCU CAN figures {tx_can} {rx_can}")
+        frames = candump_frames(log)
+        if frames is not None:
+            ids = [line.split()[1] for line in frames]
+            if ids != ["120", "121", "122", "123", "124", "125", "126", "127"]:
+                fail(f"python-can read {frames}")
+        text = run(args).stdout
+        for needle in ("CAN bus 1000000 bit/s: 8 frames delivered", "CAN: TEC 0, REC 0, error-active; sent 8"):
+            if needle not in text:
+                fail(f"text summary lacks {needle!r}:\n{text}")
+        fault = ["--can-fault", "bitflip:p=1e-3:seed=3", "--json"]
+        a, b = run(args + fault), run(args + fault)
+        if a.returncode != 0 or strip_wall(json.loads(a.stdout)) != strip_wall(json.loads(b.stdout)):
+            fail("two runs with the same fault differ")
+        print("ok:", bus, tx_can, "python-can:", "skipped" if frames is None else len(frames), "frames")
+
+
 def main():
     check, sim, *args = sys.argv[1:]
     if check == "error":
@@ -119,6 +162,8 @@ def main():
         adc_diagnostic(sim, args[0], args[1])
     elif check == "help":
         help_lists_options(sim)
+    elif check == "can":
+        can_bus(sim, args[0], args[1])
     elif check == "summary":
         summary_readable(sim, args[0])
     else:
