@@ -101,6 +101,8 @@ void CanModule::write_cancon(uint16_t, uint8_t old_value, uint8_t new_value) {
     request_mode(reqop & 4 ? Mode::Config : static_cast<Mode>(reqop));
     bool abat = (new_value >> b::CANCON::ABAT) & 1, was = (old_value >> b::CANCON::ABAT) & 1;
     if (abat && !was)
+        core_.end_window_now();
+    if (abat && !was)
         for (int i = 0; i < 3; ++i)
             abort(i);
 }
@@ -190,6 +192,10 @@ void CanModule::write_txcon(Buffer buf, uint8_t value) {
     int i = tx_index(buf);
     con = static_cast<uint8_t>((con & ~kTxpri) | (value & kTxpri));
     bool req = value & kTxreq, was = con & kTxreq;
+    // The bus must learn of a request or an abort at its cycle, before other
+    // MCUs run past what it causes (a lost arbitration 2 bits after SOF).
+    if (req != was)
+        core_.end_window_now();
     if (req && !was) {
         std::optional<can::Frame> f = frame_of(buf);
         if (!f)

@@ -30,6 +30,11 @@ void Core::set_window_end(uint64_t cycle) {
     update_horizon();
 }
 
+void Core::end_window_now() {
+    if (yield_fn_)
+        set_window_end(clock_->cycles);
+}
+
 void Core::update_horizon() {
     uint64_t h = std::min(attention_, window_end_);
     for (const Event *e : armed_)

@@ -67,6 +67,10 @@ public:
     void skip_iterations(uint32_t iter_cost);
 
     void set_window_end(uint64_t cycle);
+    // Ends the current window at now(): the running firmware hands control
+    // back to the scheduler before its next instruction (a peripheral whose
+    // request others must see at its cycle).  Nothing without a scheduler.
+    void end_window_now();
     uint64_t window_end() const { return window_end_; }
     // Called when the window end is reached; the scheduler's fiber switch.
     void set_window_yield(void (*fn)(void *), void *ctx) { yield_fn_ = fn, yield_ctx_ = ctx; }

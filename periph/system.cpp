@@ -25,7 +25,8 @@ can::Bus &System::enable_can(uint64_t bit_ns) {
 }
 
 // The bus is caught up to now_; the window ends no later than its next
-// callback, so callbacks find every MCU at their cycle.
+// callback, so callbacks find every MCU at their cycle (an MCU that ran
+// ahead to the end of an earlier window waits there).
 uint64_t System::window_end(uint64_t cycle) {
     uint64_t end = std::min(cycle, now_ + window_);
     if (!can_ || can_->next_event_time() == can::kForever)
@@ -39,8 +40,13 @@ void System::run_until(uint64_t cycle) {
         for (auto &m : mcus_)
             m->run_until(end);
         now_ = end;
-        if (can_)
-            can_->advance_to(mcus_.front()->can().to_ns(end));
+        if (!can_)
+            continue;
+        // An MCU stops early at a CAN request; the bus catches up to the
+        // earliest MCU, and the next window starts there.
+        for (auto &m : mcus_)
+            now_ = std::min(now_, m->now());
+        can_->advance_to(mcus_.front()->can().to_ns(now_));
     }
 }
 

@@ -108,6 +108,7 @@ TEST(CanFirmware, LowerIdentifierWinsTheOtherSetsTxlarbAndRetries) {
     std::ofstream out(path);
     can::CandumpWriter writer(out);
     n.sys.can_bus()->on_frame([&](uint64_t t, const can::Frame &f) { writer.write(t, f); });
+    uint64_t larb = n.when([&] { return n.m[0]->bus().read(sfr::TXB0CON) >> bits::TXB0CON::TXLARB & 1; }, 20000);
     uint64_t first = n.when([&] { return n.flag(2, Irq::RXB0); }, 20000);
     auto high = n.writes(0, sfr::TXB0CON, 1u << bits::TXB0CON::TXREQ);
     auto low = n.writes(1, sfr::TXB0CON, 1u << bits::TXB0CON::TXREQ);
@@ -117,6 +118,9 @@ TEST(CanFirmware, LowerIdentifierWinsTheOtherSetsTxlarbAndRetries) {
     uint64_t sof = sof_after(n.m[0]->can().to_ns(low[0]));
     const int len = can::frame_length_bits(frame(0x080, {0xDE}));
     EXPECT_EQ(first, n.m[0]->can().to_cycle(sof + (len - 1) * kBitNs));
+    // 0x100 and 0x080 first differ in ID8, the 3rd identifier bit (bit 3
+    // after SOF): TXLARB rises at its end.
+    EXPECT_EQ(larb, n.m[0]->can().to_cycle(sof + 4 * kBitNs));
     EXPECT_TRUE(n.m[0]->bus().read(sfr::TXB0CON) >> bits::TXB0CON::TXLARB & 1);
     uint64_t second = n.when([&] { return n.values(2, sfr::LATB).size() == 2; }, 40000);
     ASSERT_NE(second, kNever);
@@ -148,6 +152,30 @@ TEST(CanFirmware, LowerIdentifierWinsTheOtherSetsTxlarbAndRetries) {
     std::snprintf(t1, sizeof t1, "%.6f", static_cast<double>(n.m[0]->can().to_ns(first) / 1000) / 1e6);
     EXPECT_EQ(text.substr(0, text.find('\n')), std::string(t1) + " 80 0 0 1 DE");
     EXPECT_NE(text.find(" 100 0 0 1 DE\n"), std::string::npos);
+}
+
+// The same run in the runner's steps (System windows, no cycle-by-cycle
+// stepping): the loser's firmware, polling TXB0CON, first reads TXLARB set
+// within one poll of SOF + 4 bits, because each TXREQ ends the window.
+TEST(CanFirmware, LostArbitrationIsExactInLockStepWindows) {
+    Net n({"can_tx_high", "can_tx_low", "can_rx"});
+    n.sys.run_until(System::kDefaultWindow);
+    auto req = n.writes(0, sfr::TXB0CON, 1u << bits::TXB0CON::TXREQ);
+    ASSERT_EQ(req.size(), 1u);
+    uint64_t larb = n.m[0]->can().to_cycle(sof_after(n.m[0]->can().to_ns(req[0])) + 4 * kBitNs);
+    std::vector<uint64_t> polls;
+    uint64_t seen = kNever;
+    for (const TracedAccess &t : n.log[0])
+        if (!t.access.write && t.access.addr == sfr::TXB0CON) {
+            polls.push_back(t.cycle);
+            if (seen == kNever && (t.access.value >> bits::TXB0CON::TXLARB & 1))
+                seen = t.cycle;
+        }
+    ASSERT_GE(polls.size(), 3u);
+    uint64_t period = polls[1] - polls[0];
+    EXPECT_GE(seen, larb);
+    EXPECT_LT(seen, larb + period);
+    EXPECT_EQ(n.values(2, sfr::LATB), (std::vector<uint8_t>{0x10, 0x20}));
 }
 
 // Alone on the bus, nobody acknowledges: TEC climbs by 8 per attempt to 128
