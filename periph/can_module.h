@@ -132,6 +132,8 @@ private:
     Event loopback_;
     can::Bus *can_bus_ = nullptr;
     int node_ = -1;
+    // The buffers' bytes live here, not in SfrBus storage (RXB0 and the
+    // window share 0xF60-0xF6D): SfrBus::get() there is not their value.
     std::array<Bytes, 7> buffers_{}; // by Buffer code
     std::array<Request, 3> tx_{};    // by TX index
     int in_flight_ = -1;             // the TX index whose frame the bus took, or -1

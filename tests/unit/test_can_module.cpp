@@ -428,3 +428,55 @@ TEST(CanModule, LoopbackReceivesItsOwnFrameAfterItsLength) {
     EXPECT_TRUE(n.m[0]->irq().flag(Irq::TXB0));
     EXPECT_FALSE(rx0_full(n, 1));
 }
+
+// Listen-only: frames are received, a requested frame is never sent.
+TEST(CanModule, ListenOnlyReceivesAndNeverTransmits) {
+    Net n(2);
+    normal(n, 0);
+    configure(n, 1);
+    n.write(1, sfr::CANCON, 3u << b::CANCON::REQOP);
+    EXPECT_EQ(opmode(n, 1), 3);
+    receive_all(n, 1);
+    load_std(n, 1, 0, 0x001, {});
+    request(n, 1, 0);
+    load_std(n, 0, 0, 0x123, {7});
+    n.at(1000);
+    request(n, 0, 0);
+    n.at(10000);
+    EXPECT_TRUE(rx0_full(n, 1));
+    EXPECT_EQ(n.read(1, sfr::RXB0D0), 7);
+    EXPECT_TRUE(n.read(1, sfr::TXB0CON) >> b::TXB0CON::TXREQ & 1);
+    EXPECT_EQ(n.m[1]->can().stats().sent, 0u);
+    EXPECT_EQ(n.m[0]->can().stats().received, 0u);
+}
+
+// RXM 01 takes only standard frames into RXB0, 10 only extended ones
+// (through the filters: all-zero masks, RXF0 standard, RXF1 extended).
+TEST(CanModule, RxmSelectsStandardOrExtendedFrames) {
+    for (uint8_t rxm : {1, 2}) {
+        Net n(2);
+        normal(n, 0);
+        configure(n, 1);
+        n.write(1, sfr::RXF0SIDL, 0x00); // RXF0: standard
+        n.write(1, sfr::RXF1SIDL, 0x08); // RXF1: extended (EXIDEN)
+        n.write(1, sfr::CANCON, 0x00);
+        n.write(1, sfr::RXB0CON, static_cast<uint8_t>(rxm << b::RXB0CON::RXM));
+        load_std(n, 0, 0, 0x123, {1});
+        n.write(0, sfr::TXB1SIDH, 0x12);
+        n.write(0, sfr::TXB1SIDL, 0x08 | 0x03); // extended, EID17:16 = 3
+        n.write(0, sfr::TXB1DLC, 1);
+        n.write(0, sfr::TXB1D0, 2);
+        request(n, 0, 0, 3);
+        n.at(2000);
+        request(n, 0, 1);
+        n.at(5000);
+        ASSERT_TRUE(rx0_full(n, 1)) << +rxm;
+        EXPECT_EQ(n.read(1, sfr::RXB0D0), rxm == 1 ? 1 : 2);
+        EXPECT_EQ(n.read(1, sfr::RXB0CON) & 1, rxm == 1 ? 0 : 1); // FILHIT0: RXF0 or RXF1
+        EXPECT_EQ(n.read(1, sfr::RXB0SIDL) >> b::RXB0SIDL::EXID & 1, rxm == 2);
+        // RXB1's filters (RXF2-5: standard, mask 0) take the standard frame
+        // RXB0 turned down, never the extended one.
+        EXPECT_EQ(n.read(1, sfr::RXB1CON) >> 7, rxm == 2);
+        EXPECT_EQ(n.m[1]->can().stats().received, rxm == 1 ? 1u : 2u);
+    }
+}
