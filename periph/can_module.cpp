@@ -77,8 +77,6 @@ int CanModule::attach(can::Bus &bus) {
     return node_;
 }
 
-CanModule::Mode CanModule::mode() const { return opmode_; }
-
 uint64_t CanModule::bit_ps() const {
     uint8_t c1 = bus_.get(sfr::BRGCON1), c2 = bus_.get(sfr::BRGCON2), c3 = bus_.get(sfr::BRGCON3);
     uint64_t tq = 1 + (field(c2, b::BRGCON2::PRSEG, 3) + 1) + (field(c2, b::BRGCON2::SEG1PH, 3) + 1) +
@@ -262,6 +260,8 @@ void CanModule::enter_mode(Mode m) {
     opmode_ = m;
     if (m == Mode::Normal)
         offer_pending();
+    if (m == Mode::Loopback)
+        start_next_loopback();
 }
 
 bool CanModule::on_bus() const { return opmode_ == Mode::Normal && can_bus_; }
@@ -278,22 +278,23 @@ void CanModule::offer_pending() {
         }
 }
 
-// The highest TXPRI among buffers requested by `now`; equal priorities go
-// to the higher buffer number (decisions.md).
-std::optional<can::Frame> CanModule::next_frame(uint64_t now) {
-    in_flight_ = -1;
-    if (!on_bus())
-        return std::nullopt;
+// The highest TXPRI among buffers requested by `by_ns`; equal priorities go
+// to the higher buffer number (decisions.md).  -1: none.
+int CanModule::next_pending(uint64_t by_ns) const {
     int best = -1, best_pri = -1;
     for (int i = 2; i >= 0; --i) {
         int pri = buffers_[tx_buffer(i)][kCon] & kTxpri;
-        if (tx_[i].pending && tx_[i].from_ns <= now && pri > best_pri)
+        if (tx_[i].pending && tx_[i].from_ns <= by_ns && pri > best_pri)
             best = i, best_pri = pri;
     }
-    if (best < 0)
+    return best;
+}
+
+std::optional<can::Frame> CanModule::next_frame(uint64_t now) {
+    in_flight_ = on_bus() ? next_pending(now) : -1;
+    if (in_flight_ < 0)
         return std::nullopt;
-    in_flight_ = best;
-    return tx_[best].frame;
+    return tx_[in_flight_].frame;
 }
 
 // An abort takes effect at once for a buffer not on the bus; a frame on the
@@ -377,11 +378,14 @@ void CanModule::on_loopback(void *self, uint64_t) {
     m->receive(f);
     if (m->requested_)
         m->enter_mode(*m->requested_);
-    for (int k = 2; k >= 0; --k)
-        if (m->tx_[k].pending && m->opmode_ == Mode::Loopback) {
-            m->start_loopback(k);
-            break;
-        }
+    if (m->opmode_ == Mode::Loopback)
+        m->start_next_loopback();
+}
+
+void CanModule::start_next_loopback() {
+    int i = next_pending(can::kForever);
+    if (i >= 0)
+        start_loopback(i);
 }
 
 // ---- Reception ----

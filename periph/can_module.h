@@ -53,7 +53,6 @@ public:
     // This node joins `bus`; returns its node number.
     int attach(can::Bus &bus);
     bool attached() const { return can_bus_ != nullptr; }
-    Mode mode() const;
     // The bit time BRGCON1-3 give, in picoseconds: (1 + PRSEG + SEG1PH +
     // SEG2PH) TQ with TQ = 2(BRP+1)/Fosc.
     uint64_t bit_ps() const;
@@ -108,11 +107,13 @@ private:
     static int tx_index(Buffer b) { return TXB0 - b; } // TXB0 0, TXB1 1, TXB2 2
     static Buffer tx_buffer(int i) { return static_cast<Buffer>(TXB0 - i); }
     std::optional<can::Frame> frame_of(Buffer b);
+    int next_pending(uint64_t by_ns) const;
     void offer_pending();
     void abort(int i);
     void end_attempt();
     void complete(int i);
     void start_loopback(int i);
+    void start_next_loopback();
     static void on_loopback(void *self, uint64_t when);
 
     // Reception.

@@ -480,3 +480,26 @@ TEST(CanModule, RxmSelectsStandardOrExtendedFrames) {
         EXPECT_EQ(n.m[1]->can().stats().received, rxm == 1 ? 1u : 2u);
     }
 }
+
+// Two buffers requested in configuration mode go out in TXPRI order when
+// loopback starts, one after the other; with RXB0DBEN the second frame
+// rolls over into RXB1.
+TEST(CanModule, LoopbackSendsPendingBuffersInPriorityOrder) {
+    Net n(1);
+    configure(n, 0);
+    n.write(0, sfr::RXB0CON, 1u << b::RXB0CON::RXB0DBEN);
+    load_std(n, 0, 0, 0x010, {1});
+    load_std(n, 0, 1, 0x011, {2});
+    n.at(1000);
+    request(n, 0, 0, 0);
+    request(n, 0, 1, 3);
+    n.write(0, sfr::CANCON, 2u << b::CANCON::REQOP);
+    const uint64_t len = can::frame_length_bits(can::Frame{0x011, false, false, 1, {2}});
+    EXPECT_EQ(n.when([&] { return n.m[0]->irq().flag(Irq::TXB1); }, 5000), 1000 + len * kBitTcy);
+    EXPECT_FALSE(n.m[0]->irq().flag(Irq::TXB0));
+    EXPECT_EQ(n.when([&] { return n.m[0]->irq().flag(Irq::TXB0); }, 5000),
+              1000 + (len + can::frame_length_bits(can::Frame{0x010, false, false, 1, {1}})) * kBitTcy);
+    EXPECT_EQ(n.read(0, sfr::RXB0D0), 2);
+    EXPECT_EQ(n.read(0, sfr::RXB1D0), 1);
+    EXPECT_EQ(n.read(0, sfr::COMSTAT) & 0xC0, 0);
+}
