@@ -20,6 +20,7 @@ fil_firmware(lost_short lost.c DEFINES ISR_DELAY=100)
 fil_firmware(instance_state instance_state.c)
 fil_firmware(bad_pointer_absolute bad_pointer.c DEFINES ABSOLUTE)
 fil_firmware(bad_pointer_outside bad_pointer.c)
+fil_firmware(sfr_pointer sfr_pointer.c)
 
 # gtest_discover_tests cannot give a test two labels; the names gtest_add_tests
 # finds by scanning the sources at configure time can have both.

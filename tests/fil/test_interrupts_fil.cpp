@@ -145,3 +145,18 @@ TEST(FirmwareFaults, PointerFromADataAddressIsReported) {
 TEST(FirmwareFaults, PointerOutsideSfrSpaceIsReported) {
     EXPECT_NE(fault_of("bad_pointer_outside").find("outside SFR space"), std::string::npos);
 }
+
+TEST(FirmwarePointers, ComputedPointersReachTheRegisters) {
+    Mcu m(config(), firmware("sfr_pointer"));
+    std::vector<TracedAccess> log;
+    trace(m, log);
+    m.run_until(2000);
+    EXPECT_EQ(m.bus().get(sfr::LATC), 0x5A);
+    EXPECT_EQ(m.bus().get(sfr::LATB), 0xA5);
+    EXPECT_EQ(m.timer0().count(), 0x1234);
+    auto h = std::find_if(log.begin(), log.end(), [](const TracedAccess &t) { return t.access.addr == sfr::TMR0H; });
+    auto l = std::find_if(log.begin(), log.end(), [](const TracedAccess &t) { return t.access.addr == sfr::TMR0L; });
+    ASSERT_NE(h, log.end());
+    ASSERT_NE(l, log.end());
+    EXPECT_LT(h - log.begin(), l - log.begin()); // high byte first through a pointer too
+}
