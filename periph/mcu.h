@@ -1,5 +1,5 @@
-// One PIC18F258: its core, SFR bus, interrupt controller, ports, Timer0, and
-// the firmware instance running on its own fiber.
+// One PIC18F258: its core, SFR bus, interrupt controller, ports, timers, A/D,
+// USART and CAN module, and the firmware instance running on its own fiber.
 #pragma once
 
 #include "adc.h"
