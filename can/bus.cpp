@@ -29,6 +29,26 @@ int Bus::attach(Controller &c, NodeConfig config) {
     return id;
 }
 
+void Bus::retime(int node, NodeTiming timing, uint64_t when) {
+    if (timing.bit_ns == 0 || timing.sample_ns == 0 || timing.sample_ns >= timing.bit_ns ||
+        timing.sjw_ns >= timing.bit_ns)
+        throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
+    // Not before what the engine has processed: a frame at once may have run ahead of now().
+    nodes_.at(node).retime(timing.bit_ns, timing.sample_ns, timing.sjw_ns, std::max({when, now_, engine_}));
+}
+
+NodeTiming Bus::timing(int node) const {
+    const Node &n = nodes_.at(node);
+    return {n.bit_ns(), n.sample_time() - n.cell_start(), n.sjw_ns()};
+}
+
+uint64_t Bus::min_frame_latency_ns() const {
+    uint64_t bit = bit_ns_;
+    for (const Node &n : nodes_)
+        bit = std::min(bit, n.bit_ns());
+    return kMinDeliveryBits * bit;
+}
+
 void Bus::add_fault(const Fault &f) {
     auto check_node = [&](int n) {
         if (n != kAllNodes && (n < 0 || n >= static_cast<int>(nodes_.size())))
@@ -307,7 +327,7 @@ bool Bus::frame_at_once(uint64_t t) {
     int w = *std::min_element(starters.begin(), starters.end(), levels_less);
     const std::vector<Bit> &bits = nodes_[w].tx_bits();
     uint64_t sof = nodes_[w].cell_start() + bit_ns_;
-    if (!clean_span(t, sof, bits))
+    if (!clean_span(t, sof, bits) || !acknowledged(w, t, sof + bits.size() * bit_ns_))
         return false;
     std::vector<size_t> lost_at(nodes_.size(), 0);
     for (int s : starters) {
@@ -335,6 +355,19 @@ bool Bus::frame_at_once(uint64_t t) {
     engine_ = sof + (len - 1) * bit_ns_ + 1;
     ++stats_.frames_at_once;
     return true;
+}
+
+// Some other node acknowledges, and no node goes silent or stops being
+// silent during the frame (else bit by bit: who ACKs, who counts).
+bool Bus::acknowledged(int transmitter, uint64_t from, uint64_t to) const {
+    bool ack = false;
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+        const Controller *c = nodes_[i].controller();
+        if (c->silent(from) != c->silent(to))
+            return false;
+        ack = ack || (static_cast<int>(i) != transmitter && !c->silent(from));
+    }
+    return ack;
 }
 
 // No fault touches the frame: no change of connection or stuck level from

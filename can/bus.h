@@ -18,6 +18,13 @@
 
 namespace can {
 
+// A node's bit timing in bus nanoseconds (from the start of its bit cell).
+struct NodeTiming {
+    uint64_t bit_ns;
+    uint64_t sample_ns;
+    uint64_t sjw_ns;
+};
+
 struct NodeConfig {
     uint64_t bit_ns = 0;            // 0: the bus's bit time
     unsigned sample_permille = 875; // sample point within the bit
@@ -30,6 +37,11 @@ public:
 
     // Returns the node's number (0, 1, ...), as fault SPECs name it.
     int attach(Controller &c, NodeConfig config = {});
+    // The node's bit clock changes from its first cell at or after `when`
+    // (>= now()), as a controller leaving configuration mode with new bit
+    // timing does; a node caught inside traffic then integrates (11
+    // recessive bits) before it takes part again (decisions C17).
+    void retime(int node, NodeTiming timing, uint64_t when);
     // Faults take effect from their own times; add them before the bus gets there.
     void add_fault(const Fault &f);
     // The node has a frame to offer from `when` (>= now()).  The bus asks
@@ -43,11 +55,13 @@ public:
     // No callback happens before this time (kForever if none is coming).
     uint64_t next_event_time() const;
 
+    NodeTiming timing(int node) const;
     const Counters &counters(int node) const { return published_.at(node); }
     uint64_t bit_ns() const { return bit_ns_; }
-    // The shortest time from a frame's SOF to its delivery: a lock-step
-    // window no longer than this never delivers a frame late.
-    uint64_t min_frame_latency_ns() const { return kMinDeliveryBits * bit_ns_; }
+    // The shortest time from a frame's SOF to its delivery, at the fastest
+    // node's bit time: a lock-step window no longer than this never delivers
+    // a frame late.  Nodes retimed to a shorter bit shorten it.
+    uint64_t min_frame_latency_ns() const;
 
     // Every frame a receiver accepted, once, at its valid instant.
     void on_frame(std::function<void(uint64_t, const Frame &)> f) { observer_ = std::move(f); }
@@ -77,6 +91,7 @@ private:
     bool seen_by(const Node &n, uint64_t t) const;
     bool flipped(int node, uint64_t t) const;
     bool frame_at_once(uint64_t t);
+    bool acknowledged(int transmitter, uint64_t from, uint64_t to) const;
     bool clean_span(uint64_t now, uint64_t sof, const std::vector<Bit> &bits) const;
 
     uint64_t bit_ns_;

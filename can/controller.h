@@ -38,6 +38,10 @@ public:
     virtual void on_transmitted(uint64_t /*when*/, const Frame &) {}
     virtual void on_received(uint64_t /*when*/, const Frame &) {}
     virtual void on_state(uint64_t /*when*/, const Counters &) {}
+    // Whether the node is off the bus's protocol at `when`: it drives no
+    // dominant bit (no ACK, no error flag) and its counters stay as they are;
+    // it still samples and decodes, so it can receive.
+    virtual bool silent(uint64_t /*when*/) const { return false; }
 };
 
 } // namespace can

@@ -50,6 +50,24 @@ void Node::reconnect() {
     recessive_run_ = 0;
 }
 
+// The grid of bit cells is kept: the new timing starts with the first cell
+// at or after `t`.  A node caught inside traffic lost the frame's bit
+// positions with its old clock, so it waits for bus idle (integrates).
+void Node::retime(uint64_t bit_ns, uint64_t sample_ns, uint64_t sjw_ns, uint64_t t) {
+    uint64_t start = sampled_ ? cell_end() : cell_start_;
+    if (start < t)
+        start += (t - start + bit_ns_ - 1) / bit_ns_ * bit_ns_;
+    bit_ns_ = bit_ns, sample_ns_ = sample_ns, sjw_ns_ = sjw_ns;
+    cell_start_ = start;
+    sampled_ = false;
+    drive_ = next_drive_ = kRecessive;
+    if (in_traffic()) {
+        mode_ = Mode::Integrating;
+        transmitting_ = false;
+        recessive_run_ = 0;
+    }
+}
+
 void Node::request(uint64_t t) {
     wake_at_ = wants_ ? std::min(wake_at_, t) : t;
     wants_ = true;
@@ -184,7 +202,7 @@ void Node::decoded(Decoder::Step s, NodeHost &host) {
     case Decoder::Step::FormError: error(ErrorType::Form, host); break;
     case Decoder::Step::CrcError: error(ErrorType::Crc, host); break;
     case Decoder::Step::CrcDelim:
-        if (!transmitting_ && dec_.crc_ok() && !host.ack_suppressed(cell_end()))
+        if (!transmitting_ && dec_.crc_ok() && !host.ack_suppressed(cell_end()) && !silent())
             next_drive_ = kDominant;
         break;
     case Decoder::Step::Valid:
@@ -224,6 +242,8 @@ void Node::succeed_reception(uint64_t when, const Frame &f, NodeHost &host) {
     Report r{when, id_, Report::Kind::Received};
     r.frame = f;
     host.report(r);
+    if (silent())
+        return;
     bool changed = ec_.receive_success();
     Report c{when, id_, changed ? Report::Kind::State : Report::Kind::Counters};
     c.counters = ec_.counters();
@@ -238,7 +258,10 @@ void Node::error(ErrorType type, NodeHost &host, bool counts) {
     r.to_controller = !(role_tx_ && tx_babble_);
     host.report(r);
     transmitting_ = false;
-    flag_active_ = !ec_.passive();
+    // A silent node's flag is the passive one (recessive) and costs nothing.
+    bool quiet = silent();
+    counts = counts && !quiet;
+    flag_active_ = !ec_.passive() && !quiet;
     // An error-passive transmitter's ACK error counts only if its passive
     // flag meets a dominant bit (rule 3, exception 1).
     ack_exception_ = role_tx_ && type == ErrorType::Ack && ec_.passive();
@@ -255,6 +278,8 @@ void Node::error(ErrorType type, NodeHost &host, bool counts) {
 }
 
 void Node::count_severe(NodeHost &host) {
+    if (silent())
+        return;
     publish(host, role_tx_ ? ec_.transmit_error() : ec_.receive_error_severe());
     if (ec_.bus_off()) {
         mode_ = Mode::BusOff;

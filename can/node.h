@@ -49,6 +49,7 @@ public:
 
     // --- bit clock ---
     uint64_t bit_ns() const { return bit_ns_; }
+    uint64_t sjw_ns() const { return sjw_ns_; }
     uint64_t cell_start() const { return cell_start_; }
     uint64_t sample_time() const { return cell_start_ + sample_ns_; }
     uint64_t next_time() const { return sampled_ ? cell_start_ + bit_ns_ : sample_time(); }
@@ -74,6 +75,10 @@ public:
     bool connected() const { return connected_; }
     void disconnect() { connected_ = false; }
     void reconnect();
+    // A new bit clock from `t`: a cell starts there and the node integrates.
+    void retime(uint64_t bit_ns, uint64_t sample_ns, uint64_t sjw_ns, uint64_t t);
+    // The controller is off the protocol (Controller::silent) at the current cell.
+    bool silent() const { return ctl_->silent(cell_start_); }
     void request(uint64_t t);
     bool wants_at(uint64_t t) const { return wants_ && wake_at_ <= t; }
     bool wants() const { return wants_; }

@@ -85,6 +85,18 @@ uint64_t CanModule::bit_ps() const {
     return tq * (field(c1, b::BRGCON1::BRP, 6) + 1) * tcy_ps_ / 2;
 }
 
+std::optional<can::NodeTiming> CanModule::timing() {
+    uint8_t c1 = bus_.get(sfr::BRGCON1), c2 = bus_.get(sfr::BRGCON2);
+    uint64_t tq_ps = (field(c1, b::BRGCON1::BRP, 6) + 1) * tcy_ps_ / 2;
+    if (tq_ps % 1000) {
+        stop("BRGCON1 gives a TQ of " + std::to_string(tq_ps) + " ps; the CAN bus counts whole nanoseconds");
+        return std::nullopt;
+    }
+    uint64_t tq = tq_ps / 1000;
+    uint64_t sample = 1 + (field(c2, b::BRGCON2::PRSEG, 3) + 1) + (field(c2, b::BRGCON2::SEG1PH, 3) + 1);
+    return can::NodeTiming{bit_ps() / 1000, sample * tq, (field(c1, b::BRGCON1::SJW, 2) + 1) * tq};
+}
+
 can::Counters CanModule::counters() const { return can_bus_ ? can_bus_->counters(node_) : can::Counters{}; }
 
 void CanModule::stop(const std::string &why) {
@@ -245,23 +257,41 @@ void CanModule::enter_mode(Mode m) {
     requested_.reset();
     if (m == opmode_)
         return;
-    if (opmode_ == Mode::Config && (m == Mode::Normal || m == Mode::ListenOnly)) {
-        if (!can_bus_) {
-            stop("CAN module left configuration mode for the bus, but no CAN bus is attached");
-            return;
-        }
-        uint64_t want = can_bus_->bit_ns() * 1000;
-        if (bit_ps() != want) {
-            stop("BRGCON1-3 give a CAN bit time of " + std::to_string(bit_ps()) + " ps; the bus runs at " +
-                 std::to_string(want) + " ps (other bit rates on one bus are not modelled for the PIC18 module)");
-            return;
-        }
+    if (opmode_ == Mode::Config && (m == Mode::Normal || m == Mode::ListenOnly) && !can_bus_) {
+        stop("CAN module left configuration mode for the bus, but no CAN bus is attached");
+        return;
     }
+    if (opmode_ == Mode::Config && can_bus_)
+        apply_timing();
     opmode_ = m;
+    uint64_t now = to_ns(core_.now());
+    // Keep the mode in force at the bus's now and every later change.
+    while (can_bus_ && modes_.size() > 1 && modes_[1].first <= can_bus_->now())
+        modes_.erase(modes_.begin());
+    modes_.emplace_back(now, m);
     if (m == Mode::Normal)
         offer_pending();
     if (m == Mode::Loopback)
         start_next_loopback();
+}
+
+// BRGCON1-3 can change only in configuration mode, so leaving it is when
+// the bus node takes them (decisions M4).
+void CanModule::apply_timing() {
+    std::optional<can::NodeTiming> t = timing();
+    if (!t)
+        return;
+    can::NodeTiming now = can_bus_->timing(node_);
+    if (t->bit_ns != now.bit_ns || t->sample_ns != now.sample_ns || t->sjw_ns != now.sjw_ns)
+        can_bus_->retime(node_, *t, to_ns(core_.now()));
+}
+
+bool CanModule::silent(uint64_t when) const {
+    Mode m = modes_.front().second;
+    for (const auto &[from, mode] : modes_)
+        if (from <= when)
+            m = mode;
+    return m != Mode::Normal;
 }
 
 bool CanModule::on_bus() const { return opmode_ == Mode::Normal && can_bus_; }

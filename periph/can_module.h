@@ -17,6 +17,7 @@
 // the callback's cycle when the effect is applied.
 #pragma once
 
+#include "bus.h"
 #include "controller.h"
 #include "core.h"
 #include "interrupts.h"
@@ -25,10 +26,7 @@
 #include <array>
 #include <optional>
 #include <string>
-
-namespace can {
-class Bus;
-}
+#include <vector>
 
 namespace pic18 {
 
@@ -72,6 +70,12 @@ public:
     void on_transmitted(uint64_t when, const can::Frame &f) override;
     void on_received(uint64_t when, const can::Frame &f) override;
     void on_state(uint64_t when, const can::Counters &c) override;
+    // Off the bus's protocol in every mode but normal (decisions M15).
+    bool silent(uint64_t when) const override;
+    // The node timing BRGCON1-3 give: the bit, the sample point at the end
+    // of phase segment 1, and SJW.  Empty (and the run stopped) if TQ is not
+    // a whole number of nanoseconds.
+    std::optional<can::NodeTiming> timing();
 
 private:
     using Bytes = std::array<uint8_t, kBufferBytes>;
@@ -100,6 +104,7 @@ private:
     // Modes.
     void request_mode(Mode m);
     void enter_mode(Mode m);
+    void apply_timing();
     bool on_bus() const;
 
     // Transmission.
@@ -140,6 +145,9 @@ private:
     int in_flight_ = -1;             // the TX index whose frame the bus took, or -1
     int looping_ = -1;               // the TX index loopback is sending, or -1
     Mode opmode_ = Mode::Config;
+    // Mode changes the bus has not passed yet, as (from ns, mode), so it
+    // reads each bit's mode even when the MCU ran ahead of it.
+    std::vector<std::pair<uint64_t, Mode>> modes_{{0, Mode::Config}};
     std::optional<Mode> requested_;
     CanStats stats_;
     std::string fault_;

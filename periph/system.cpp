@@ -19,8 +19,6 @@ can::Bus &System::enable_can(uint64_t bit_ns) {
     can_ = std::make_unique<can::Bus>(bit_ns);
     for (auto &m : mcus_)
         m->can().attach(*can_);
-    uint64_t latency = can_->min_frame_latency_ns() * 1000 / mcus_.front()->tcy_ps();
-    window_ = std::max<uint64_t>(1, std::min(window_, latency));
     return *can_;
 }
 
@@ -29,7 +27,12 @@ can::Bus &System::enable_can(uint64_t bit_ns) {
 // ahead to the end of an earlier window waits there).
 uint64_t System::window_end(uint64_t cycle) {
     uint64_t end = std::min(cycle, now_ + window_);
-    if (!can_ || can_->next_event_time() == can::kForever)
+    if (!can_)
+        return end;
+    // Read each window: a node leaving configuration mode may take a shorter bit.
+    uint64_t latency = can_->min_frame_latency_ns() * 1000 / mcus_.front()->tcy_ps();
+    end = std::min(end, now_ + std::max<uint64_t>(1, latency));
+    if (can_->next_event_time() == can::kForever)
         return end;
     return std::min(end, std::max(now_ + 1, mcus_.front()->can().to_cycle(can_->next_event_time())));
 }

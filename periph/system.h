@@ -25,7 +25,8 @@ public:
 
     // One CAN bus of `bit_ns` per bit joining the CAN modules of every MCU
     // added so far (node n = the n-th MCU).  Windows then end at the bus's
-    // events and last no longer than its shortest frame latency.
+    // events and last no longer than its shortest frame latency (at the
+    // fastest node's bit time, read each window).
     can::Bus &enable_can(uint64_t bit_ns);
     can::Bus *can_bus() { return can_.get(); }
 

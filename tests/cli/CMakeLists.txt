@@ -61,6 +61,4 @@ cli_test(can_log_without_bus error ${sim} 2 "--can-fault and --can-log need --ca
           ${fil}/fil_can_tx.so --cycles 10 --can-log x.log)
 cli_test(can_bad_bitrate error ${sim} 2 "--can-bitrate wants at most 1000000 bit/s"
           ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 3e6)
-cli_test(can_bitrate_mismatch error ${sim} 1 "CAN bit time of 1000000 ps. the bus runs at 2000000 ps"
-          ${fil}/fil_can_tx.so --cycles 100000 --can-bitrate 500000)
 cli_test(can_without_bus error ${sim} 1 "no CAN bus is attached" ${fil}/fil_can_tx.so --cycles 100000)

@@ -75,6 +75,7 @@ fil_firmware(can_tx_low can_tx.c DEFINES CAN_ID=0x080 CAN_DLC=1)
 fil_firmware(can_tx_high can_tx.c DEFINES CAN_ID=0x100 CAN_DLC=1)
 fil_firmware(can_tx_three can_tx.c DEFINES CAN_ID=0x120 CAN_DLC=1 N_FRAMES=3)
 fil_firmware(can_tx_eight can_tx.c DEFINES CAN_ID=0x120 CAN_DLC=1 N_FRAMES=8)
+fil_firmware(can_tx_500k can_tx.c DEFINES CAN_ID=0x080 CAN_DLC=1 CAN_BRP=3)
 fil_firmware(can_rx can_rx.c)
 fil_firmware(can_rx_filter can_rx.c DEFINES FILTER_ID=0x124 MASK=0x7FE)
 fil_firmware(can_hold can_hold.c)
@@ -84,6 +85,6 @@ add_executable(test_can_fil test_can_fil.cpp)
 target_link_libraries(test_can_fil PRIVATE pic18periph GTest::gtest_main)
 target_compile_definitions(test_can_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   CAN_PYTHON="${Python3_EXECUTABLE}" CAN_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/can")
-add_dependencies(test_can_fil fil_can_tx fil_can_tx_low fil_can_tx_high fil_can_tx_three fil_can_tx_eight
+add_dependencies(test_can_fil fil_can_tx fil_can_tx_low fil_can_tx_high fil_can_tx_three fil_can_tx_eight fil_can_tx_500k
   fil_can_rx fil_can_rx_filter fil_can_hold fil_can_hold_nodben fil_can_isr_rx)
 fil_tests(test_can_fil test_can_fil.cpp)

@@ -60,11 +60,13 @@ struct Net {
     }
 };
 
-// A request at t ns is taken at the node's first sample point (875 ns into
-// a bit) at or after t; SOF starts at the next bit boundary (decisions C3).
+// A request at t ns is taken at the node's first sample point at or after
+// t, 700 ns into a bit (the firmware's BRGCON: sync 1 + PRSEG 3 + SEG1PH 3
+// TQ of 100 ns, decisions M4; the bit grid stays on whole us); SOF starts
+// at the next bit boundary (decisions C3).
 uint64_t sof_after(uint64_t t_ns) {
     uint64_t bit = t_ns / kBitNs, in = t_ns % kBitNs;
-    return (bit + (in <= 875 ? 1 : 2)) * kBitNs;
+    return (bit + (in <= 700 ? 1 : 2)) * kBitNs;
 }
 
 can::Frame frame(uint32_t id, std::vector<uint8_t> data) {
@@ -260,4 +262,46 @@ TEST(CanFirmware, IsrMapsTheInterruptingBufferThroughIcodeAndWin) {
     EXPECT_EQ(n.values(1, sfr::LATC), (std::vector<uint8_t>{0x01, 0xDE}));
     EXPECT_EQ(n.m[1]->bus().read(sfr::RXB0CON) >> 7, 0);
     EXPECT_EQ(n.m[1]->bus().read(sfr::RXB1CON) >> 7, 0);
+}
+
+// A node whose firmware sets BRP 3 (TQ 200 ns, 10 TQ: 2 us bits, 500
+// kbit/s) joins two 1 Mbit/s nodes; both senders set TXREQ at the same cycle.
+// With the same firmware at BRP 1 (can_tx_low) 0x080 wins arbitration, then
+// 0x123 follows, and nobody sees an error.  At 2 us the slow node's frame
+// and its error flags are garbage to the 1 us nodes: in 20 ms 0x123 loses
+// arbitration to its dominant bits again and again, the 1 us nodes' REC
+// passes 127 (RXBP, ERRIF, IRXIF), and 0x080 is never sent or received.
+// (The run gives mcu0 127 lost arbitrations and 715 errors, mcu2 248
+// errors; printed, not asserted: they follow from the whole bit-level run.)
+TEST(CanFirmware, ANodeOnAnotherBitRateSeesAndCausesErrors) {
+    for (bool slow : {false, true}) {
+        Net n({"can_tx", "can_rx", slow ? "can_tx_500k" : "can_tx_low"});
+        n.sys.run_until(200000);
+        can::NodeTiming t = n.sys.can_bus()->timing(2);
+        EXPECT_EQ(t.bit_ns, slow ? 2000u : 1000u); // 10 TQ
+        EXPECT_EQ(t.sample_ns, slow ? 1400u : 700u); // sync + PRSEG 3 + SEG1PH 3
+        for (int i = 0; i < 3; ++i)
+            std::printf("%s: mcu%d TEC %d REC %d errors %llu sent %llu received %llu lost arbitration %llu\n",
+                        slow ? "500k" : "1M", i, n.m[i]->can().counters().tec, n.m[i]->can().counters().rec,
+                        (unsigned long long)n.m[i]->can().stats().errors,
+                        (unsigned long long)n.m[i]->can().stats().sent,
+                        (unsigned long long)n.m[i]->can().stats().received,
+                        (unsigned long long)n.m[i]->can().stats().lost_arbitration);
+        if (!slow) {
+            EXPECT_EQ(n.values(1, sfr::LATB), (std::vector<uint8_t>{0x10, 0x24}));
+            for (int i = 0; i < 3; ++i)
+                EXPECT_EQ(n.m[i]->can().stats().errors, 0u);
+            continue;
+        }
+        EXPECT_EQ(n.values(1, sfr::LATB), (std::vector<uint8_t>{0x24})); // 0x123 only
+        EXPECT_GT(n.m[0]->can().stats().lost_arbitration, 0u);
+        EXPECT_EQ(n.m[2]->can().stats().sent, 0u);
+        EXPECT_GT(n.m[2]->can().stats().errors, 0u);
+        for (int i : {0, 1}) {
+            EXPECT_GT(n.m[i]->can().counters().rec, 127);
+            EXPECT_TRUE(n.comstat(i) >> bits::COMSTAT::RXBP & 1);
+            EXPECT_TRUE(n.flag(i, Irq::ERR));
+            EXPECT_TRUE(n.flag(i, Irq::IRX));
+        }
+    }
 }

@@ -96,14 +96,31 @@ TEST(CanModule, BitTimingFiltersAndMasksTakeWritesOnlyInConfigurationMode) {
     EXPECT_EQ(n.read(0, sfr::RXM0SIDH), 0xFF);
 }
 
-TEST(CanModule, ABitTimeOtherThanTheBussStopsTheRunWithAClearError) {
-    Net n(1);
-    n.write(0, sfr::BRGCON1, 0x03); // TQ 200 ns: 2 us bits on a 1 us bus
-    n.write(0, sfr::BRGCON2, 0x80 | (2 << 3) | 2);
-    n.write(0, sfr::BRGCON3, 0x02);
-    n.write(0, sfr::CANCON, 0x00);
-    EXPECT_NE(n.m[0]->can().fault().find("bit time of 2000000 ps; the bus runs at 1000000 ps"), std::string::npos);
-    EXPECT_THROW(n.at(10), SimError);
+// The bus node takes BRGCON1-3 when the module leaves configuration mode.
+// TQ = 2(BRP+1)/Fosc = (BRP+1) x 50 ns at 40 MHz.  configure(): BRP 1, TQ
+// 100 ns, 1 + 3 + 3 + 3 = 10 TQ = 1 us, sample after sync + PRSEG + SEG1PH
+// = 7 TQ = 700 ns (70 %), SJW 1 TQ = 100 ns.  Node 1: SJW 2, BRP 3 (TQ 200
+// ns), PRSEG 2, SEG1PH 5, SEG2PH 4: 12 TQ = 2.4 us, sample at 8 TQ = 1.6 us,
+// SJW 400 ns.  Until then a node has the bus's defaults (87.5 %, 1/8 bit).
+TEST(CanModule, BrgconGivesTheNodesBitTimeSamplePointAndSjw) {
+    Net n(2);
+    can::Bus &bus = *n.sys.can_bus();
+    EXPECT_EQ(bus.timing(0).sample_ns, 875u);
+    normal(n, 0);
+    n.write(1, sfr::BRGCON1, 1u << b::BRGCON1::SJW | 3);
+    n.write(1, sfr::BRGCON2, 0x80 | (4 << 3) | 1);
+    n.write(1, sfr::BRGCON3, 0x03);
+    EXPECT_EQ(bus.timing(1).bit_ns, 1000u); // not before configuration mode ends
+    n.write(1, sfr::CANCON, 0x00);
+    can::NodeTiming t0 = bus.timing(0), t1 = bus.timing(1);
+    EXPECT_EQ(t0.bit_ns, 1000u);
+    EXPECT_EQ(t0.sample_ns, 700u);
+    EXPECT_EQ(t0.sjw_ns, 100u);
+    EXPECT_EQ(t1.bit_ns, 2400u);
+    EXPECT_EQ(t1.sample_ns, 1600u);
+    EXPECT_EQ(t1.sjw_ns, 400u);
+    EXPECT_EQ(n.m[1]->can().bit_ps(), 2400000u);
+    EXPECT_TRUE(n.m[1]->can().fault().empty());
 }
 
 // 0x123 DE AD BE EF CA FE BA BE: 113 bits SOF..EOF (5 stuff bits).  TXREQ at
@@ -429,10 +446,12 @@ TEST(CanModule, LoopbackReceivesItsOwnFrameAfterItsLength) {
     EXPECT_FALSE(rx0_full(n, 1));
 }
 
-// Listen-only: frames are received, a requested frame is never sent.
+// Listen-only: frames another node acknowledges are received; a requested
+// frame is never sent.
 TEST(CanModule, ListenOnlyReceivesAndNeverTransmits) {
-    Net n(2);
+    Net n(3);
     normal(n, 0);
+    normal(n, 2); // the node that acknowledges
     configure(n, 1);
     n.write(1, sfr::CANCON, 3u << b::CANCON::REQOP);
     EXPECT_EQ(opmode(n, 1), 3);
@@ -447,7 +466,50 @@ TEST(CanModule, ListenOnlyReceivesAndNeverTransmits) {
     EXPECT_EQ(n.read(1, sfr::RXB0D0), 7);
     EXPECT_TRUE(n.read(1, sfr::TXB0CON) >> b::TXB0CON::TXREQ & 1);
     EXPECT_EQ(n.m[1]->can().stats().sent, 0u);
+    EXPECT_EQ(n.m[0]->can().stats().sent, 1u);
     EXPECT_EQ(n.m[0]->can().stats().received, 0u);
+}
+
+// A lone transmitter and a node in listen-only, configuration or disable
+// mode: that node neither acknowledges nor sends error flags, so the
+// transmitter's ACK errors take TEC by 8 to 128 (error-passive) as if it
+// were alone, and the other node's counters stay 0.  Up to the error that
+// makes TEC 128 the transmitter's flags are active and break EOF: nothing
+// is received.  From then on its flag is passive (recessive), so a
+// listen-only node sees a valid frame (as on a real bus) and loads it; in
+// configuration and disable mode nothing is loaded.  The same node in
+// normal mode acknowledges: the frame is sent at once, with no error.
+TEST(CanModule, NodesOffTheBusNeitherAcknowledgeNorSendErrorFlags) {
+    for (uint8_t mode : {3, 4, 1, 0}) {
+        Net n(2);
+        normal(n, 0);
+        configure(n, 1);
+        receive_all(n, 1);
+        n.write(1, sfr::CANCON, static_cast<uint8_t>(mode << b::CANCON::REQOP));
+        ASSERT_EQ(opmode(n, 1), mode);
+        load_std(n, 0, 0, 0x123, {0x55});
+        request(n, 0, 0);
+        const CanStats &s0 = n.m[0]->can().stats();
+        if (mode == 0) {
+            n.at(100000);
+            EXPECT_EQ(s0.sent, 1u);
+            EXPECT_EQ(s0.errors, 0u);
+            EXPECT_TRUE(rx0_full(n, 1));
+            continue;
+        }
+        uint64_t passive = n.when([&] { return n.read(0, sfr::COMSTAT) >> b::COMSTAT::TXBP & 1; }, 100000);
+        EXPECT_FALSE(rx0_full(n, 1));
+        n.at(100000);
+        EXPECT_NE(passive, kNever) << "mode " << int(mode);
+        EXPECT_EQ(n.read(0, sfr::TXERRCNT), 128) << "mode " << int(mode);
+        EXPECT_EQ(s0.sent, 0u);
+        EXPECT_EQ(n.read(1, sfr::RXERRCNT), 0);
+        EXPECT_EQ(n.read(1, sfr::TXERRCNT), 0);
+        EXPECT_EQ(rx0_full(n, 1), mode == 3) << "mode " << int(mode);
+        EXPECT_EQ(n.m[1]->can().stats().received, mode == 3 ? 1u : 0u);
+        if (mode == 3)
+            EXPECT_EQ(n.read(1, sfr::RXB0D0), 0x55);
+    }
 }
 
 // RXM 01 takes only standard frames into RXB0, 10 only extended ones
