@@ -228,3 +228,79 @@ TEST(CanBus, LatencyFigureAndNextEvent) {
     bus.advance_to(bus.next_event_time());
     EXPECT_EQ(b.received.size(), 1u);
 }
+
+// Retiming keeps the node's grid of 1 us cells: the new timing starts with
+// the cell at 3000 ns, the first at or after 2500.  A request at 3750 ns is
+// then past that cell's sample point (3700, 70 %), so it is taken at 4700
+// and SOF is at 5000; at the default 87.5 % it would have been taken at
+// 3875 and SOF would have been at 4000.  A node retimed to a shorter bit
+// shortens the bus's frame latency.
+TEST(CanBus, RetimedNodeKeepsItsGridAndTakesTheNewSamplePoint) {
+    for (bool retimed : {false, true}) {
+        Bus bus(1000);
+        TestNode a, b;
+        bus.attach(a);
+        bus.attach(b);
+        bus.advance_to(2500);
+        if (retimed)
+            bus.retime(1, {1000, 700, 100}, 2500);
+        EXPECT_EQ(bus.timing(1).sample_ns, retimed ? 700u : 875u);
+        EXPECT_EQ(bus.timing(1).sjw_ns, retimed ? 100u : 125u);
+        Frame f = frame(0x123, {1});
+        send(bus, 1, b, f, 3750);
+        bus.advance_to(200000);
+        ASSERT_EQ(a.received.size(), 1u);
+        uint64_t sof = retimed ? 5000 : 4000;
+        EXPECT_EQ(a.received[0].first, sof + (frame_length_bits(f) - 1) * 1000);
+    }
+    Bus bus(1000);
+    TestNode a;
+    bus.attach(a);
+    bus.retime(0, {500, 350, 50}, 0);
+    EXPECT_EQ(bus.min_frame_latency_ns(), 43u * 500);
+}
+
+// A silent node drives nothing: a lone transmitter's frame gets no ACK (TEC
+// to 128 as when alone) and the silent node's counters never change.  With
+// a third node to acknowledge, the silent node receives the frame.  Bit by
+// bit and at once agree.
+struct SilentNode : TestNode {
+    bool silent(uint64_t) const override { return true; }
+};
+
+TEST(CanBus, SilentNodeNeitherAcknowledgesNorSendsErrorFlagsButReceives) {
+    for (bool fast : {true, false}) {
+        Bus bus(1000);
+        bus.set_fast_path(fast);
+        TestNode a;
+        SilentNode s;
+        bus.attach(a);
+        bus.attach(s);
+        send(bus, 0, a, frame(0x123, {1}), 0);
+        bus.advance_to(2000000);
+        EXPECT_TRUE(a.transmitted.empty());
+        EXPECT_EQ(bus.counters(0).tec, 128);
+        EXPECT_EQ(bus.counters(1), Counters{});
+        EXPECT_TRUE(s.states.empty());
+        EXPECT_FALSE(s.errors.empty()); // it sees the errors, without flagging them
+    }
+    std::vector<std::string> logs[2];
+    for (bool fast : {true, false}) {
+        Bus bus(1000);
+        bus.set_fast_path(fast);
+        TestNode a, c;
+        SilentNode s;
+        bus.attach(a);
+        bus.attach(s);
+        bus.attach(c);
+        send(bus, 0, a, frame(0x123, {1}), 0);
+        bus.advance_to(200000);
+        EXPECT_EQ(a.transmitted.size(), 1u);
+        ASSERT_EQ(s.received.size(), 1u);
+        EXPECT_EQ(s.received[0].first, c.received.at(0).first);
+        EXPECT_TRUE(s.states.empty());
+        EXPECT_EQ(bus.stats().frames_at_once, fast ? 1u : 0u); // c acknowledges, so at once
+        logs[fast] = s.log;
+    }
+    EXPECT_EQ(logs[0], logs[1]);
+}
