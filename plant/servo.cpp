@@ -1,0 +1,99 @@
+#include "servo.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pic18 {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+constexpr double kKgcm = 9.80665e-2; // N m per kg cm
+
+} // namespace
+
+Servo::Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out)
+    : spec_(spec), tcy_s_(static_cast<double>(tcy_ps) * 1e-12), w0_(60 * kDeg / spec.sec_per_60deg),
+      t_stall_(spec.stall_kgcm * kKgcm), tau_m_(spec.motor_tau_s), out_(out) {
+    pwm.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level); });
+    begin(0, 0, 0, 0);
+}
+
+void Servo::on_edge(uint64_t cycle, bool level) {
+    if (level) {
+        rise_ = cycle;
+        high_ = true;
+    } else if (high_) {
+        high_ = false;
+        on_pulse(cycle, seconds(cycle - rise_) * 1e6);
+    }
+}
+
+// Width to angle, clamped to the travel; the error pulse, less than half
+// the dead band either way, gives no drive; otherwise the drive lasts the
+// error over (w0 * loop tau) of a frame, so that small errors decay with
+// the loop's time constant and large ones slew at full speed.
+void Servo::on_pulse(uint64_t cycle, double width_us) {
+    if (width_us < spec_.valid_min_us || width_us > spec_.valid_max_us)
+        return;
+    double deg_per_us = spec_.travel_deg / spec_.us_per_end;
+    commanded_deg_ = std::clamp((width_us - spec_.centre_us) * deg_per_us, -spec_.travel_deg, spec_.travel_deg);
+    double error = commanded_deg_ - angle_deg(cycle);
+    if (std::abs(error) <= spec_.dead_band_us / 2 * deg_per_us) {
+        begin(cycle, 0, cycle, seg_.load);
+        return;
+    }
+    double duty = std::min(1.0, std::abs(error) * kDeg / (w0_ * spec_.loop_tau_s));
+    auto drive = static_cast<uint64_t>(std::llround(duty * spec_.frame_s / tcy_s_));
+    begin(cycle, error > 0 ? 1 : -1, cycle + drive, seg_.load);
+}
+
+void Servo::set_load(uint64_t cycle, double newton_metres) {
+    begin(cycle, seg_.u, std::max(cycle, seg_.drive_end), newton_metres);
+}
+
+// A new segment from the state at `cycle`; the line's wave captures it by
+// value, so the drive in force before stays exact for the ADC's history.
+void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
+    Segment s{cycle, drive_end, state(seg_, cycle), u, load};
+    seg_ = s;
+    out_.drive(cycle, [this, s](uint64_t c) { return volts(s, c); }, spec_.pot_ohms);
+}
+
+// The exact solution of w' = (w_ss - w) / tau_m with w_ss = w0 (u - Tload /
+// Tstall), and theta' = w, over `seconds`.
+Eigen::Vector2d Servo::evolve(const Eigen::Vector2d &x, double u, double load, double seconds) const {
+    double w_ss = w0_ * (u - load / t_stall_);
+    double decay = std::exp(-seconds / tau_m_);
+    double excess = x(1) - w_ss;
+    return {x(0) + w_ss * seconds + excess * tau_m_ * (1 - decay), w_ss + excess * decay};
+}
+
+Eigen::Vector2d Servo::state(const Segment &s, uint64_t cycle) const {
+    uint64_t c = std::max(cycle, s.start);
+    if (c <= s.drive_end)
+        return evolve(s.x, s.u, s.load, seconds(c - s.start));
+    Eigen::Vector2d at_end = evolve(s.x, s.u, s.load, seconds(s.drive_end - s.start));
+    return evolve(at_end, 0, s.load, seconds(c - s.drive_end));
+}
+
+// Only the supply current through the H-bridge shows; braking current
+// circulates in the bridge's low side.
+double Servo::current(const Segment &s, uint64_t cycle) const {
+    if (cycle >= s.drive_end || s.u == 0)
+        return 0;
+    return spec_.stall_amps * std::abs(s.u - state(s, cycle)(1) / w0_);
+}
+
+double Servo::volts(const Segment &s, uint64_t cycle) const {
+    double pot = spec_.pot_volts_centre + state(s, cycle)(0) / kDeg / spec_.travel_deg * spec_.pot_volts_per_end;
+    return pot + spec_.sense_volts_per_amp * current(s, cycle);
+}
+
+double Servo::angle_deg(uint64_t cycle) const { return state(seg_, cycle)(0) / kDeg; }
+double Servo::speed_deg_s(uint64_t cycle) const { return state(seg_, cycle)(1) / kDeg; }
+double Servo::current_amps(uint64_t cycle) const { return current(seg_, cycle); }
+double Servo::line_volts(uint64_t cycle) const { return volts(seg_, cycle); }
+
+} // namespace pic18

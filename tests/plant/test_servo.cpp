@@ -1,0 +1,180 @@
+// An RC servo driven through its PWM pin at 40 MHz (Tcy 100 ns): pulse
+// decoding, the dead band, the step response with and without load, the
+// potentiometer line and the current pulses on it, the presets file.
+#include "servo.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+using namespace pic18;
+
+namespace {
+
+constexpr uint64_t kTcyPs = 100'000;
+constexpr uint64_t kPerMs = 10'000; // cycles
+constexpr uint64_t kFrame = 20 * kPerMs;
+
+ServoSpec hs311() { return load_servo_presets(PIC18_PLANT_DIR "/servos.conf").at("HS-311"); }
+
+struct Rig {
+    Pin pwm{"RC0"};
+    AnalogNet line{"servo"};
+    Servo servo;
+    explicit Rig(ServoSpec spec = hs311()) : servo(spec, kTcyPs, pwm, line) {}
+    // One pulse of `us` at the start of frame `k`.
+    void pulse(uint64_t k, double us) {
+        pwm.drive_external(k * kFrame, true);
+        pwm.drive_external(k * kFrame + static_cast<uint64_t>(us * 10), false);
+    }
+    void pulses(uint64_t from, uint64_t to, double us) {
+        for (uint64_t k = from; k < to; ++k)
+            pulse(k, us);
+    }
+};
+
+double width_for(double deg) { return 1500 + deg / 90 * 500; }
+
+// Pulses of `us` for `frames` frames; the shaft's angle every 0.1 ms
+// between pulses, when the state of that stretch is the servo's own.
+std::vector<std::pair<uint64_t, double>> run(Rig &r, uint64_t frames, double us) {
+    std::vector<std::pair<uint64_t, double>> trace;
+    for (uint64_t k = 0; k < frames; ++k) {
+        r.pulse(k, us);
+        for (uint64_t c = k * kFrame + 2500; c < (k + 1) * kFrame; c += kPerMs / 10)
+            trace.emplace_back(c, r.servo.angle_deg(c));
+    }
+    return trace;
+}
+
+// The first sampled second at which the shaft reaches `deg`.
+double reaches(const std::vector<std::pair<uint64_t, double>> &trace, double deg) {
+    for (auto [c, a] : trace)
+        if (a >= deg)
+            return static_cast<double>(c) * 1e-7;
+    return 1e9;
+}
+
+} // namespace
+
+TEST(Servo, PulseWidthsGiveCentreEndsAndIgnoreNonPulses) {
+    Rig r;
+    r.pulse(0, 1500);
+    EXPECT_DOUBLE_EQ(r.servo.commanded_deg(), 0);
+    r.pulse(1, 1000);
+    EXPECT_DOUBLE_EQ(r.servo.commanded_deg(), -90);
+    r.pulse(2, 2000);
+    EXPECT_DOUBLE_EQ(r.servo.commanded_deg(), 90);
+    r.pulse(3, 2200); // past the end: the end
+    EXPECT_DOUBLE_EQ(r.servo.commanded_deg(), 90);
+    r.pulse(4, 1250);
+    EXPECT_DOUBLE_EQ(r.servo.commanded_deg(), -45);
+    r.pulse(5, 3000); // not a servo pulse: ignored
+    EXPECT_DOUBLE_EQ(r.servo.commanded_deg(), -45);
+}
+
+// HS-311: 5 us dead band, 0.18 deg/us, so +-0.45 deg give no drive.
+TEST(Servo, ErrorsInsideTheDeadBandGiveNoDrive) {
+    Rig r;
+    r.pulse(0, 1502);
+    EXPECT_EQ(r.servo.current_amps(15'100), 0);
+    EXPECT_EQ(r.servo.angle_deg(kFrame), 0);
+    r.pulse(1, 1504);
+    EXPECT_GT(r.servo.current_amps(kFrame + 15'100), 0);
+    EXPECT_GT(r.servo.angle_deg(2 * kFrame), 0);
+}
+
+// 60 deg at the HS-311's 0.19 s/60: the slew from 10 to 40 deg runs at the
+// no-load speed; the shaft then settles inside the dead band.
+TEST(Servo, StepSlewsAtThePresetSpeedAndSettles) {
+    Rig r;
+    auto trace = run(r, 50, width_for(60));
+    EXPECT_NEAR(reaches(trace, 40) - reaches(trace, 10), 0.19 / 2, 0.002);
+    EXPECT_NEAR(r.servo.angle_deg(50 * kFrame), 60, 0.45);
+    EXPECT_GT(reaches(trace, 59), 0.19);
+    EXPECT_LT(reaches(trace, 59), 0.40);
+}
+
+TEST(Servo, LoadSlowsTheSlewByTheTorqueSpeedCurve) {
+    Rig r;
+    r.servo.set_load(0, r.servo.stall_newton_metres() / 2);
+    auto trace = run(r, 100, width_for(60));
+    EXPECT_NEAR(reaches(trace, 40) - reaches(trace, 10), 0.19, 0.004);
+    // The P loop's droop: half the frame's drive holds half the stall
+    // torque, an error of 0.5 * w0 * loop tau = 11.8 deg.
+    EXPECT_NEAR(60 - r.servo.angle_deg(100 * kFrame), 0.5 * 60 / 0.19 * 0.075, 0.3);
+}
+
+TEST(Servo, WithoutPulsesALoadedServoCreeps) {
+    Rig r;
+    r.servo.set_load(0, r.servo.stall_newton_metres() / 4);
+    EXPECT_NEAR(r.servo.speed_deg_s(10 * kFrame), -60 / 0.19 / 4, 1e-6);
+}
+
+// 1.0-2.0 V over -90..+90 deg (NE544 feedback pin); at rest the line is the
+// pot voltage alone.
+TEST(Servo, PotentiometerVoltageFollowsTheAngle) {
+    Rig r;
+    EXPECT_DOUBLE_EQ(r.line.voltage(0), 1.5);
+    EXPECT_DOUBLE_EQ(r.line.resistance(), 2500);
+    r.pulses(0, 50, width_for(-45));
+    double deg = r.servo.angle_deg(50 * kFrame);
+    EXPECT_NEAR(deg, -45, 0.45);
+    EXPECT_NEAR(r.line.voltage(50 * kFrame), 1.5 + deg / 90 * 0.5, 1e-12);
+}
+
+// While moving, the drive current raises the line above the pot voltage for
+// the drive's length; holding still without load, the line is the pot alone.
+TEST(Servo, CurrentPulsesShowWhileMovingAndNotWhileHolding) {
+    Rig r;
+    r.pulses(0, 2, width_for(60));
+    // 0.5 ms into the drive the motor is still near stall: about 0.3 A, 1 V/A.
+    double pot = 1.5 + r.servo.angle_deg(kFrame + 2 * kPerMs) / 90 * 0.5;
+    EXPECT_GT(r.line.voltage(kFrame + 2 * kPerMs) - pot, 0.02);
+    r.pulses(2, 50, width_for(60));
+    for (uint64_t c = 49 * kFrame; c < 50 * kFrame; c += 100) {
+        ASSERT_EQ(r.servo.current_amps(c), 0) << c;
+        ASSERT_DOUBLE_EQ(r.line.voltage(c), 1.5 + r.servo.angle_deg(c) / 90 * 0.5);
+    }
+}
+
+TEST(Servo, SameInputsGiveTheSameTrajectory) {
+    Rig a, b;
+    for (Rig *r : {&a, &b}) {
+        r->servo.set_load(0, 0.05);
+        r->pulses(0, 30, width_for(30));
+        r->pulses(30, 60, width_for(-70));
+    }
+    for (uint64_t c = 0; c < 60 * kFrame; c += 997)
+        ASSERT_EQ(a.line.voltage(c), b.line.voltage(c)) << c;
+}
+
+TEST(ServoPresets, FileHasTheReferenceFigures) {
+    auto p = load_servo_presets(PIC18_PLANT_DIR "/servos.conf");
+    ASSERT_EQ(p.size(), 4u);
+    EXPECT_EQ(p.at("HS-645MG").stall_kgcm, 7.7);
+    EXPECT_EQ(p.at("HS-5645MG").dead_band_us, 4);
+    EXPECT_EQ(p.at("HS-425BB").sec_per_60deg, 0.21);
+}
+
+TEST(ServoPresets, BadLinesNameTheirLine) {
+    auto error = [](const std::string &text) {
+        std::istringstream in(text);
+        try {
+            read_servo_presets(in, "t.conf");
+        } catch (const std::runtime_error &e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(error("stall_kgcm = 3\n"), "t.conf:1: key outside a [servo] section");
+    EXPECT_EQ(error("[A]\n# c\nstal_kgcm = 3\n"), "t.conf:3: unknown key 'stal_kgcm'");
+    EXPECT_EQ(error("[A]\nstall_kgcm = 3kg\n"), "t.conf:2: bad number '3kg' for stall_kgcm");
+    EXPECT_EQ(error("[A]\nstall_kgcm 3\n"), "t.conf:2: expected 'key = value', got 'stall_kgcm 3'");
+    EXPECT_EQ(error("[A\n"), "t.conf:1: bad section header '[A'");
+    EXPECT_THROW(load_servo_presets("/nonexistent/servos.conf"), std::runtime_error);
+}
