@@ -7,3 +7,4 @@ function(pic18_plant_test name)
 endfunction()
 
 pic18_plant_test(test_servo test_servo.cpp)
+pic18_plant_test(test_leg test_leg.cpp)
