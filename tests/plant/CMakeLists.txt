@@ -8,3 +8,5 @@ endfunction()
 
 pic18_plant_test(test_servo test_servo.cpp)
 pic18_plant_test(test_leg test_leg.cpp)
+pic18_plant_test(test_servo_adc test_servo_adc.cpp)
+target_include_directories(test_servo_adc PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
