@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace pic18 {
 
@@ -56,6 +58,9 @@ void Servo::set_load(uint64_t cycle, double newton_metres) {
 // A new segment from the state at `cycle`; the line's wave captures it by
 // value, so the drive in force before stays exact for the ADC's history.
 void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
+    if (cycle < seg_.start)
+        throw std::logic_error("servo: an edge or load at cycle " + std::to_string(cycle) +
+                               " comes before the state's cycle " + std::to_string(seg_.start));
     Segment s{cycle, drive_end, state(seg_, cycle), u, load};
     seg_ = s;
     out_.drive(cycle, [this, s](uint64_t c) { return volts(s, c); }, spec_.pot_ohms);

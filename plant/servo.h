@@ -27,7 +27,8 @@ public:
     Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out);
 
     // The load torque on the output shaft from `cycle` on (N m, opposing
-    // positive rotation), e.g. gravity through a leg.
+    // positive rotation), e.g. gravity through a leg.  Edges and loads must
+    // come in time order (std::logic_error otherwise): the state moves forward.
     void set_load(uint64_t cycle, double newton_metres);
 
     double angle_deg(uint64_t cycle) const;

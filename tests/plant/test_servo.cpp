@@ -153,6 +153,13 @@ TEST(Servo, SameInputsGiveTheSameTrajectory) {
         ASSERT_EQ(a.line.voltage(c), b.line.voltage(c)) << c;
 }
 
+TEST(Servo, EventsBeforeTheStateAreRefused) {
+    Rig r;
+    r.pulse(1, 1600);
+    EXPECT_THROW(r.servo.set_load(kFrame, 0.1), std::logic_error);
+    EXPECT_NO_THROW(r.servo.set_load(2 * kFrame, 0.1));
+}
+
 TEST(ServoPresets, FileHasTheReferenceFigures) {
     auto p = load_servo_presets(PIC18_PLANT_DIR "/servos.conf");
     ASSERT_EQ(p.size(), 4u);
