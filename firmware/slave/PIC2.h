@@ -14,9 +14,11 @@ extern volatile short servoOffset[N_SERVOS];
 /* The last finished period's minimum of each servo line (raw, 10 bits). */
 extern volatile word servoMinAdc[N_SERVOS];
 /* Force sensors: the last 7-bit readings (0..127) and the calibration
- * offsets added to them: result = reading + offset (sampleExtraSensors). */
+ * offsets added to them: result = reading + offset (sampleExtraSensors).
+ * calibration() sets offset = 128 - mean reading, 1..128: unsigned, so the
+ * 8-bit result reading + offset stays within 1..255 (docs/control.md). */
 extern volatile byte forceRaw7[N_SPECIAL_SENSORS];
-extern volatile signed char forceOffset[N_SPECIAL_SENSORS];
+extern volatile byte forceOffset[N_SPECIAL_SENSORS];
 /* Ticks (PWM periods) since start-up, counted at each Timer1 rise. */
 extern volatile word tickCount;
 
