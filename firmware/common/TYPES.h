@@ -9,8 +9,10 @@ typedef unsigned char byte;          /* 8 bits */
 typedef unsigned short word;         /* 16 bits */
 #if defined(__XC8)
 typedef unsigned long dword;         /* 32 bits */
+typedef signed long sdword;          /* 32 bits, signed */
 #else
 typedef unsigned int dword;          /* 32 bits on the simulator's host */
+typedef signed int sdword;
 #endif
 
 #endif
