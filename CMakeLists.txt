@@ -24,6 +24,8 @@ add_subdirectory(can)
 # External parts on the boards (analog multiplexer, ...).
 add_subdirectory(plant)
 add_subdirectory(firmware)
+# Boards on the bench: the slave rig and the master stand-in (boards/).
+add_subdirectory(boards)
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(bench)

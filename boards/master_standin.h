@@ -62,6 +62,8 @@ public:
 
 private:
     void queue(uint64_t cycle, const can::Frame &f);
+    static SensorPacket0 decode0(uint64_t cycle, int scu, const can::Frame &f);
+    static SensorPacket1 decode1(uint64_t cycle, int scu, const can::Frame &f);
 
     can::Bus &bus_;
     uint64_t tcy_ps_;

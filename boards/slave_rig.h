@@ -36,6 +36,11 @@ struct SlaveRigConfig {
 
 class SlaveRig {
 public:
+    static constexpr int kGroundedChannel = 7; // Y7, tied to 0 V
+
+    // Throws std::invalid_argument for a bad configuration (SCU id, preset),
+    // FirmwareError for an unusable firmware file, std::runtime_error for an
+    // unreadable presets file; each a one-line reason.
     explicit SlaveRig(SlaveRigConfig config);
     ~SlaveRig();
 
@@ -58,6 +63,10 @@ public:
     void run_for_ms(double ms);
 
 private:
+    void wire_mux();
+    void wire_feet();
+    void set_jumpers();
+
     SlaveRigConfig config_;
     System system_;
     Mcu *mcu_ = nullptr;

@@ -15,10 +15,11 @@ constexpr double kKgcm = 9.80665e-2; // N m per kg cm
 
 } // namespace
 
-Servo::Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out)
+Servo::Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out, double initial_deg)
     : spec_(spec), tcy_s_(static_cast<double>(tcy_ps) * 1e-12), w0_(60 * kDeg / spec.sec_per_60deg),
       t_stall_(spec.stall_kgcm * kKgcm), tau_m_(spec.motor_tau_s), out_(out) {
     pwm.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level); });
+    seg_.x(0) = initial_deg * kDeg;
     begin(0, 0, 0, 0);
 }
 

@@ -23,8 +23,9 @@ namespace pic18 {
 
 class Servo {
 public:
-    // `tcy_ps` is the instruction cycle the pin's cycles count.
-    Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out);
+    // `tcy_ps` is the instruction cycle the pin's cycles count; the shaft
+    // starts at rest at `initial_deg`.
+    Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out, double initial_deg = 0);
 
     // The load torque on the output shaft from `cycle` on (N m, opposing
     // positive rotation), e.g. gravity through a leg.  Edges and loads must

@@ -160,6 +160,16 @@ TEST(Servo, EventsBeforeTheStateAreRefused) {
     EXPECT_NO_THROW(r.servo.set_load(2 * kFrame, 0.1));
 }
 
+// A servo powered on away from the centre rests there until pulses come.
+TEST(Servo, StartsAtRestAtItsInitialAngle) {
+    Pin pwm{"RC0"};
+    AnalogNet line{"servo"};
+    Servo servo(hs311(), kTcyPs, pwm, line, -30);
+    EXPECT_DOUBLE_EQ(servo.angle_deg(10 * kFrame), -30);
+    EXPECT_DOUBLE_EQ(servo.speed_deg_s(10 * kFrame), 0);
+    EXPECT_NEAR(line.voltage(0), 1.5 - 30.0 / 90 * 0.5, 1e-12);
+}
+
 TEST(ServoPresets, FileHasTheReferenceFigures) {
     auto p = load_servo_presets(PIC18_PLANT_DIR "/servos.conf");
     ASSERT_EQ(p.size(), 4u);

@@ -1,0 +1,187 @@
+// The slave rig's wiring with small test firmwares: the SCU id jumpers on
+// RA1..RA3, RC0..RC2 to servos 0..2, the multiplexer's selects and inputs
+// in front of AN0, the CAN bus to the master stand-in; deterministic steps;
+// bad configurations refused with a reason.
+#include "slave_rig.h"
+
+#include "pic18/sfr_map.h"
+#include "protocol.h"
+#include "slave_pins.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using namespace pic18;
+
+namespace {
+
+std::string fw(const std::string &name) { return std::string(FIRMWARE_DIR) + "/boards_" + name + ".so"; }
+
+SlaveRigConfig wiring(int scu = 0) {
+    SlaveRigConfig c;
+    c.firmware = fw("rig_wiring");
+    c.scu_id = scu;
+    return c;
+}
+
+int id_on_rb4_to_rb6(SlaveRig &rig) {
+    int id = 0;
+    for (int bit = 0; bit < 3; ++bit)
+        id |= rig.mcu().pin("RB" + std::to_string(4 + bit)).level() << bit;
+    return id;
+}
+
+// A conversion: the channel selected, its input's voltage at GO (when the
+// hold capacitor is disconnected) and the result's top byte.
+struct Sample {
+    int channel;
+    double volts;
+    int adresh;
+};
+
+std::vector<Sample> trace_conversions(SlaveRig &rig) {
+    auto samples = std::make_shared<std::vector<Sample>>();
+    auto channel = std::make_shared<int>(0);
+    auto volts = std::make_shared<double>(0);
+    Mcu &m = rig.mcu();
+    m.bus().set_tracer([&rig, samples, channel, volts](const SfrAccess &a) {
+        if (a.write && a.addr == sfr::LATC)
+            *channel = (a.value & PIN_MUX_MASK) >> PIN_MUX_SHIFT;
+        else if (a.write && a.addr == sfr::ADCON0 && (a.value & 0x04))
+            *volts = rig.mux().channel(*channel).voltage(rig.mcu().now());
+        else if (!a.write && a.addr == sfr::ADRESH)
+            samples->push_back({*channel, *volts, a.value});
+    });
+    rig.run_for_ms(50);
+    m.bus().set_tracer(nullptr);
+    return *samples;
+}
+
+} // namespace
+
+TEST(SlaveRig, JumpersCarryTheScuId) {
+    for (int scu : {0, 5, 7, 2}) {
+        SlaveRig rig(wiring(scu));
+        rig.run_for_ms(0.1);
+        EXPECT_EQ(id_on_rb4_to_rb6(rig), scu);
+        EXPECT_EQ(rig.mcu().name(), "slave");
+    }
+}
+
+// Pulses of 1.0, 1.5 and 2.0 ms (plus a few cycles of the firmware's
+// writes) on RC0, RC1, RC2 command -90, 0 and +90 degrees on servos 0, 1, 2.
+TEST(SlaveRig, PwmPinsDriveTheServosInOrder) {
+    SlaveRig rig(wiring());
+    rig.run_for_ms(300);
+    EXPECT_NEAR(rig.servo(0).commanded_deg(), -90, 0.1);
+    EXPECT_NEAR(rig.servo(1).commanded_deg(), 0, 0.1);
+    EXPECT_NEAR(rig.servo(2).commanded_deg(), 90, 0.1);
+    EXPECT_LT(rig.servo(0).angle_deg(rig.now()), -30);
+    EXPECT_GT(rig.servo(2).angle_deg(rig.now()), 30);
+}
+
+// Y0..Y2 the servo lines, Y3..Y6 the foot sensors (1, 2, 3, 4 V from 4, 8,
+// 12, 16 N), Y7 0 V: each conversion reads the selected input as it was at
+// GO, to an 8-bit LSB (5 V / 256) either way.
+TEST(SlaveRig, MultiplexerInputsReachAn0) {
+    SlaveRigConfig c = wiring();
+    c.initial_deg = {-40, 10, 60};
+    SlaveRig rig(c);
+    rig.set_foot_forces(0, {4, 8, 12, 16});
+    std::vector<Sample> samples = trace_conversions(rig);
+    ASSERT_EQ(samples.size(), 3u * 8u);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const Sample &s = samples[i];
+        ASSERT_EQ(s.channel, static_cast<int>(i % 8));
+        EXPECT_NEAR(s.adresh, s.volts / 5 * 256, 1.0) << "conversion " << i;
+    }
+    for (int f = 0; f < 4; ++f)
+        EXPECT_NEAR(samples[static_cast<std::size_t>(3 + f)].adresh, (f + 1) * 256 / 5.0, 1.0);
+    EXPECT_EQ(samples[7].adresh, 0);
+}
+
+// The leg's load steps sit at whole milliseconds whatever the callers' run
+// lengths, so runs cut differently end in the same state.
+TEST(SlaveRig, RunsCutDifferentlyGiveTheSameMotion) {
+    SlaveRigConfig c = wiring();
+    c.initial_deg = {30, -45, 0};
+    SlaveRig a(c), b(c);
+    a.run_until(2'000'000);
+    for (uint64_t t = 3'337; t < 2'000'000; t += 77'777)
+        b.run_until(t);
+    b.run_until(2'000'000);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(a.servo(i).angle_deg(a.now()), b.servo(i).angle_deg(b.now())) << i;
+        EXPECT_EQ(a.servo(i).speed_deg_s(a.now()), b.servo(i).speed_deg_s(b.now())) << i;
+    }
+    EXPECT_NE(a.servo(0).angle_deg(a.now()), 30);
+}
+
+TEST(SlaveRig, MasterStandinTalksToTheSlaveOverCan) {
+    SlaveRigConfig c;
+    c.firmware = fw("can_answer");
+    c.scu_id = 5;
+    SlaveRig rig(c);
+    MasterStandin &m = rig.master();
+    m.actuate(10'000, 5, ACT0_PWM_ON | LOCOMOTION_CONTROL, {-10, 20, 30}, {1, 2, 3});
+    m.actuate(10'000, 4, 0, {0, 0, 0}); // no SCU 4 on this bus
+    m.set_param(10'000, 5, PARAM_KI, {7, 8, 9});
+    rig.run_for_ms(5);
+    EXPECT_EQ(m.sent_frames(), 3);
+    ASSERT_EQ(m.sensor0().size(), 1u);
+    const SensorPacket0 &s0 = m.sensor0()[0];
+    EXPECT_EQ(s0.scu, 5);
+    EXPECT_EQ(s0.state, ACT0_PWM_ON | LOCOMOTION_CONTROL);
+    EXPECT_EQ(s0.position_deg, (std::array<int, 3>{-10, 20, 30}));
+    EXPECT_EQ(s0.current, (std::array<int, 3>{1, 2, 3}));
+    EXPECT_EQ(s0.seq, 0);
+    EXPECT_GT(s0.cycle, 10'000u);
+    ASSERT_EQ(m.sensor1().size(), 1u);
+    EXPECT_EQ(m.sensor1()[0].velocity_deg_s, (std::array<int, 3>{PARAM_KI * 5, 7 * 5, 8 * 5}));
+    EXPECT_EQ(m.sensor1()[0].special, (std::array<int, 4>{9, 0, 0, 0}));
+    EXPECT_EQ(m.sensor1()[0].seq, 2);
+    EXPECT_EQ(m.unexpected_frames(), 0);
+}
+
+namespace {
+
+template <class E> std::string error_of(const SlaveRigConfig &c) {
+    try {
+        SlaveRig rig(c);
+    } catch (const E &e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST(SlaveRig, BadConfigurationsSayWhy) {
+    SlaveRigConfig c = wiring();
+    c.firmware = fw("nope");
+    EXPECT_NE(error_of<FirmwareError>(c).find("boards_nope.so: cannot open"), std::string::npos);
+    c = wiring(8);
+    EXPECT_EQ(error_of<std::invalid_argument>(c), "slave rig: SCU id 8 is out of range 0..7");
+    c = wiring(-1);
+    EXPECT_EQ(error_of<std::invalid_argument>(c), "slave rig: SCU id -1 is out of range 0..7");
+    c = wiring();
+    c.servos[2] = "HS-999";
+    EXPECT_NE(error_of<std::invalid_argument>(c).find("unknown servo preset 'HS-999'"), std::string::npos);
+    c = wiring();
+    c.presets_file = PLANT_DIR "/missing.conf";
+    EXPECT_NE(error_of<std::runtime_error>(c).find("missing.conf: cannot open"), std::string::npos);
+    c = wiring();
+    c.firmware.clear();
+    EXPECT_EQ(error_of<std::invalid_argument>(c), "slave rig: no firmware file given");
+}
+
+TEST(SlaveRig, WithoutTheLegFootForcesAreRefused) {
+    SlaveRigConfig c = wiring();
+    c.leg = false;
+    SlaveRig rig(c);
+    EXPECT_EQ(rig.leg(), nullptr);
+    EXPECT_THROW(rig.set_foot_forces(0, {1, 1, 1, 1}), std::logic_error);
+    rig.run_for_ms(25);
+    EXPECT_NEAR(rig.servo(1).commanded_deg(), 0, 0.1);
+}
