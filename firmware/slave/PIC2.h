@@ -6,6 +6,11 @@
 
 #include "GLOBAL.h"
 
+/* The crystal with the PLL: Fosc 40 MHz, Tcy 100 ns (XC8's name, which
+ * __delay_us also uses).  The timer constants of PIC2.c derive from it. */
+#define _XTAL_FREQ 40000000UL
+#define TCY_PER_US (_XTAL_FREQ / 4000000UL)
+
 /* Position law of the servo output line: degrees = ((adc * SERVO_ADC_SLOPE)
  * >> 8) + servoOffset[i], adc the period's minimum (10 bits).  calibration()
  * sets the offsets. */
@@ -29,5 +34,7 @@ void servoActuation(byte i, signed char position);
 void statusPWM(bool on);
 void statusFilter(bool on);
 signed char limitPosition(short position);
+/* The manual's delay: about `us` microseconds of nop instructions. */
+void delay(word us);
 
 #endif

@@ -1,0 +1,424 @@
+/* PIC2: software PWM, servo and force sensing, and the interrupt routines.
+ * The arithmetic behind the constants is docs/slave-firmware.md (F1..F12).
+ *
+ * One PWM period (200 000 Tcy, 20 ms) from the rise:
+ *   0            Timer1 overflow: all PWM outputs rise (one LATC write),
+ *                Timer2 set for the fall zone, Timer0 phased for sensing
+ *   ~1 ms        first Timer2 interrupt: Timer2 now steps every PWM_STEP_TCY
+ *   ~1..2 ms     181 steps: outputs whose duty equals the step fall
+ *   ~2 ms        last step: finalizeServoMeasures, sampleExtraSensors
+ *   2.5..19.7 ms Timer0 every 2000 Tcy starts a conversion of one servo
+ *                line; the ADC interrupt takes it and selects the next. */
+#include <xc.h>
+
+#include "CAN.h"
+#include "PIC2.h"
+#include "slave_pins.h"
+
+/* ---- timing (F1..F6) ---- */
+#define PWM_PERIOD_TCY (_XTAL_FREQ / 4 / 50)        /* 20 ms */
+#define TMR1_OVERFLOWS 4                            /* per period */
+#define TMR1_PERIOD_TCY (PWM_PERIOD_TCY / TMR1_OVERFLOWS)
+#define TMR1_OVERFLOW_MS (TMR1_PERIOD_TCY / (TCY_PER_US * 1000UL))
+/* Tcy from the TMR1L read to the TMR1L write of `TMR1 += ...`. */
+#define TMR1_RW_TCY 5
+#define TMR1_RELOAD ((word)(65536UL - TMR1_PERIOD_TCY + TMR1_RW_TCY))
+
+#define PWM_STEPS 180 /* duty 0..180: -90..+90 degrees */
+#ifndef PWM_STEP_TCY
+#define PWM_STEP_TCY 56 /* 5.6 us, 1.008 degrees at 0.18 degrees/us */
+#endif
+#define FALL_ZONE_START 0xFF /* fallStep before the zone's first interrupt */
+/* The zone start: Timer2 at 1:16 and 1:3 interrupts 48 (ZONE_PR2 + 1) Tcy
+ * after the rise handler starts it; ZONE_TRIM_TCY fine-tunes the first step
+ * so that duty 90 (0 degrees) is a 1.500 ms pulse (F3). */
+#define ZONE_T2CON 0x16 /* T2OUTPS 1:3, TMR2ON, T2CKPS 1:16 */
+#define ZONE_PR2 204
+#define ZONE_TRIM_TCY 14
+#define STEP_T2CON 0x04 /* 1:1, TMR2ON */
+
+#define T0CON_STOPPED 0x08 /* 16-bit, Fosc/4, no prescaler */
+#define T0CON_RUNNING 0x88
+#define SENSE_PERIOD_TCY 2000  /* 200 us between conversions */
+#define SENSE_START_TCY 25000  /* first conversion 2.5 ms after the rise */
+#define SENSE_SAMPLES 87       /* the last at 19.7 ms; 29 a servo */
+#define SAMPLES_PER_SERVO (SENSE_SAMPLES / N_SERVOS)
+/* TMR0L's write inhibits two increments (decisions R1). */
+#define TMR0_RW_TCY 5
+#define TMR0_INHIBIT_TCY 2
+#define TMR0_RELOAD ((word)(65536UL - SENSE_PERIOD_TCY + TMR0_RW_TCY + TMR0_INHIBIT_TCY))
+#define TMR0_START ((word)(65536UL - SENSE_START_TCY))
+
+/* ADCON1: right-justified, TAD 64 Tosc (ADCS2 with ADCON0's ADCS 10),
+ * PCFG 1110 (AN0 analog, RA1..RA3 digital for the address jumpers). */
+#define ADCON1_INIT 0xCE
+#define ADCON0_INIT 0x81 /* ADCS 10, channel AN0, ADON */
+/* Force sensors behind 1 kOhm + the mux's RON: tau = 120 pF x 9.1 kOhm =
+ * 1.1 us; 10 us settles them to a fraction of an LSb (F9). */
+#define FORCE_SETTLE_TCY (10 * TCY_PER_US)
+
+/* ---- measurement (F7, F8) ---- */
+#define ADC_MAX 0x3FF
+#define PULSE_THRESHOLD_ADC 10 /* 49 mV above the last minimum: drive current */
+#define VEL_PER_DEG_TICK (50 / PROTO_VEL_UNIT_DEG_S) /* 1 degree a tick */
+
+volatile short servoOffset[N_SERVOS];
+volatile word servoMinAdc[N_SERVOS];
+volatile byte forceRaw7[N_SPECIAL_SENSORS];
+volatile byte forceOffset[N_SPECIAL_SENSORS];
+volatile word tickCount;
+
+/* Actuation. */
+static volatile byte duty[N_SERVOS];     /* servoActuation: fall step 0..180 */
+static byte pulseDuty[N_SERVOS];         /* latched at the rise */
+static volatile byte pwmMask;            /* PWM bits that rise, 0 when off */
+static byte latcIdle;                    /* LATC outside the pulses: mux select */
+static byte latcNext;                    /* LATC for the next fall step */
+static byte fallStep;
+static byte overflow;                    /* Timer1 overflow within the period */
+static volatile byte overflowCount;      /* all Timer1 overflows, for wait */
+static volatile byte riseCount;
+static byte tickSeen;                    /* riseCount when waitTick last returned */
+
+/* Sensing. */
+static byte sampleCount;
+static byte sampleServo;
+static word periodMin[N_SERVOS];
+static word pulseLevel[N_SERVOS];        /* last minimum + threshold */
+static byte pulseSamples[N_SERVOS];
+static byte currentAvg[N_SERVOS];
+static signed char lastPosition[N_SERVOS];
+static signed char history[N_SERVOS][2]; /* the two readings before this one */
+static short smoothed[N_SERVOS];         /* linear filter state, quarter degrees */
+static volatile bool filterOn;
+
+/* ---- external functions ---- */
+
+signed char limitPosition(short position) {
+    if (position < -90)
+        return -90;
+    if (position > 90)
+        return 90;
+    return (signed char)position;
+}
+
+void servoActuation(byte i, signed char position) {
+    duty[i] = (byte)(limitPosition(position) + 90);
+}
+
+void statusPWM(bool on) {
+    pwmMask = on ? PIN_PWM_MASK : 0;
+    sensors.sysStatus.pwm = on;
+}
+
+void statusFilter(bool on) {
+    filterOn = on;
+    sensors.sysStatus.filter = on;
+}
+
+/* deadlineError: set when a rise has come since the last return, i.e. the
+ * period's control work did not end before the next rise; cleared by a
+ * period whose work did (F10).  The wait is always for the next rise. */
+void waitTick(void) {
+    byte now = riseCount;
+    sensors.sysStatus.deadlineError = (now != tickSeen) ? true : false;
+    while (riseCount == now)
+        ;
+    tickSeen = riseCount;
+}
+
+/* Whole Timer1 overflows (5 ms each): the first may be partly gone. */
+void wait(word ms) {
+    word overflows = (word)((ms + TMR1_OVERFLOW_MS - 1) / TMR1_OVERFLOW_MS);
+    while (overflows) {
+        byte seen = overflowCount;
+        while (overflowCount == seen)
+            ;
+        overflows--;
+    }
+}
+
+/* One loop turn: the body's nops plus about 5 Tcy of count and branch. */
+#define DELAY_LOOP_TCY 5
+void delay(word us) {
+    while (us) {
+        _delay(TCY_PER_US - DELAY_LOOP_TCY);
+        us--;
+    }
+}
+
+/* ---- internal functions ---- */
+
+static void selectInput(byte input) {
+    latcIdle = (byte)((latcIdle & ~PIN_MUX_MASK) | (input << PIN_MUX_SHIFT));
+    LATC = latcIdle;
+}
+
+static void initLocal(void) {
+    byte i;
+    for (i = 0; i < N_SERVOS; i++) {
+        duty[i] = 90;
+        periodMin[i] = ADC_MAX;
+        pulseLevel[i] = ADC_MAX;
+        pulseSamples[i] = 0;
+        currentAvg[i] = 0;
+        lastPosition[i] = 0;
+        history[i][0] = 0;
+        history[i][1] = 0;
+        smoothed[i] = 0;
+        servoOffset[i] = 0;
+        servoMinAdc[i] = 0;
+    }
+    for (i = 0; i < N_SPECIAL_SENSORS; i++) {
+        forceRaw7[i] = 0;
+        forceOffset[i] = 0;
+    }
+    latcIdle = 0;
+    fallStep = FALL_ZONE_START;
+    overflow = 0;
+    riseCount = 0;
+    tickSeen = 0;
+    tickCount = 0;
+    sampleServo = 0;
+    filterOn = false;
+}
+
+static signed char median3(signed char a, signed char b, signed char c) {
+    if (a > b) {
+        signed char t = a;
+        a = b;
+        b = t;
+    }
+    if (c <= a)
+        return a;
+    return c < b ? c : b;
+}
+
+/* Non-linear: the median of the last three readings drops a one-period
+ * outlier.  Linear: a first-order low pass taking half of each new median
+ * (quarter-degree state, so it settles within 1/4 degree).  Off: the
+ * reading itself, and the state follows it so switching on does not jump. */
+static signed char filter(byte i, signed char reading) {
+    signed char m = median3(history[i][0], history[i][1], reading);
+    history[i][0] = history[i][1];
+    history[i][1] = reading;
+    if (!filterOn) {
+        smoothed[i] = (short)(reading * 4);
+        return reading;
+    }
+    smoothed[i] += (short)((m * 4 - smoothed[i]) / 2);
+    return (signed char)((smoothed[i] + (smoothed[i] >= 0 ? 2 : -2)) / 4);
+}
+
+static signed char clampVelocity(short v) {
+    if (v > 127)
+        return 127;
+    if (v < -127)
+        return -127;
+    return (signed char)v;
+}
+
+static void finalizeServo(byte i) {
+    word minimum = periodMin[i];
+    short degrees = (short)(((dword)minimum * SERVO_ADC_SLOPE) >> 8) + servoOffset[i];
+    signed char position = filter(i, limitPosition(degrees));
+    byte current = (byte)((word)pulseSamples[i] * 100 / SAMPLES_PER_SERVO);
+    currentAvg[i] = (byte)(((word)currentAvg[i] + current + 1) / 2);
+    sensors.servo[i].position = position;
+    sensors.servo[i].velocity = clampVelocity((short)(position - lastPosition[i]) * VEL_PER_DEG_TICK);
+    sensors.servo[i].current = currentAvg[i];
+    lastPosition[i] = position;
+    servoMinAdc[i] = minimum;
+    pulseLevel[i] = minimum + PULSE_THRESHOLD_ADC;
+    periodMin[i] = ADC_MAX;
+    pulseSamples[i] = 0;
+}
+
+static void finalizeServoMeasures(void) {
+    byte i;
+    for (i = 0; i < N_SERVOS; i++)
+        finalizeServo(i);
+}
+
+/* The four force sensors on Y3..Y6: 10-bit reading to 8 bits, halved to 7,
+ * plus the calibration offset; then the first servo line again. */
+static void sampleExtraSensors(void) {
+    byte k;
+    for (k = 0; k < N_SPECIAL_SENSORS; k++) {
+        selectInput(MUX_FORCE(k));
+        _delay(FORCE_SETTLE_TCY);
+        ADCON0bits.GO = 1;
+        while (ADCON0bits.GO)
+            ;
+        PIR1bits.ADIF = 0;
+        forceRaw7[k] = (byte)(ADRES >> 3);
+        sensors.special[k] = (byte)(forceRaw7[k] + forceOffset[k]);
+    }
+    selectInput(MUX_SERVO(0));
+}
+
+/* One conversion of the selected servo line: the period's minimum, and
+ * samples above the last minimum by the threshold count the drive
+ * current's pulse.  Then the next servo (F7). */
+static void updateServoMeasures(void) {
+    word v = ADRES;
+    byte i = sampleServo;
+    if (v < periodMin[i])
+        periodMin[i] = v;
+    if (v > pulseLevel[i])
+        pulseSamples[i]++;
+    sampleServo = (i == N_SERVOS - 1) ? 0 : (byte)(i + 1);
+#if !defined(ADC_SETTLE_TCY)
+    selectInput(MUX_SERVO(sampleServo));
+#endif
+}
+
+/* Bits of the outputs whose pulse ends at `step`. */
+static byte fallMask(byte step) {
+    byte m = 0;
+    if (pulseDuty[0] == step)
+        m |= 1 << PIN_PWM_BIT(0);
+    if (pulseDuty[1] == step)
+        m |= 1 << PIN_PWM_BIT(1);
+    if (pulseDuty[2] == step)
+        m |= 1 << PIN_PWM_BIT(2);
+    return m;
+}
+
+/* At the rise: Timer2 to the fall zone's start, Timer0 to the sensing
+ * window's first conversion (F5), this period's duties. */
+static void startPulse(void) {
+    byte i;
+    PR2 = ZONE_PR2;
+    TMR2 = 0;
+    T2CON = ZONE_T2CON;
+    T0CON = T0CON_STOPPED;
+    TMR0 = TMR0_START;
+    T0CON = T0CON_RUNNING;
+    for (i = 0; i < N_SERVOS; i++)
+        pulseDuty[i] = duty[i];
+    fallStep = FALL_ZONE_START;
+    sampleCount = 0;
+    sampleServo = 0;
+    tickCount++;
+    riseCount++;
+}
+
+static void timer1Handler(void) {
+    if (overflow == 0) {
+        LATC = latcIdle | pwmMask;
+        latcNext = latcIdle | pwmMask;
+        startPulse();
+    }
+    TMR1 += TMR1_RELOAD;
+    PIR1bits.TMR1IF = 0;
+    overflow = (overflow == TMR1_OVERFLOWS - 1) ? 0 : (byte)(overflow + 1);
+    overflowCount++;
+}
+
+/* The zone's first interrupt: from here Timer2 interrupts every step; the
+ * TMR2 write is the steps' time origin. */
+static void startSteps(void) {
+    _delay(ZONE_TRIM_TCY);
+    T2CON = STEP_T2CON;
+    PR2 = PWM_STEP_TCY - 1;
+    TMR2 = 0;
+}
+
+static void endPulse(void) {
+    T2CON = 0;
+    finalizeServoMeasures();
+    sampleExtraSensors();
+}
+
+/* After this step's LATC write: the next step's LATC value. */
+static void fallZoneStep(void) {
+    byte next;
+    if (fallStep == FALL_ZONE_START) {
+        startSteps();
+        next = 0;
+    } else if (fallStep == PWM_STEPS) {
+        endPulse();
+        return;
+    } else {
+        next = (byte)(fallStep + 1);
+    }
+    fallStep = next;
+    latcNext &= (byte)~fallMask(next);
+}
+
+static void timer0Handler(void) {
+    INTCONbits.TMR0IF = 0;
+#if defined(ADC_SETTLE_TCY)
+    selectInput(MUX_SERVO(sampleServo));
+    _delay(ADC_SETTLE_TCY);
+#endif
+    ADCON0bits.GO = 1;
+    if (++sampleCount == SENSE_SAMPLES)
+        T0CON = T0CON_STOPPED;
+    else
+        TMR0 += TMR0_RELOAD;
+}
+
+void initPic(void) {
+    byte i;
+    initLocal();
+    for (i = 0; i < N_SERVOS; i++)
+        servoActuation(i, actuators.servo[i].position);
+    statusPWM(actuators.sysStatus.pwm);
+    ADCON1 = ADCON1_INIT;
+    ADCON0 = ADCON0_INIT;
+    LATC = 0;
+    TRISC = (byte)~(PIN_PWM_MASK | PIN_MUX_MASK);
+    LATBbits.LATB0 = 0;
+    TRISBbits.TRISB0 = 0;
+    TRISBbits.TRISB2 = 0; /* CANTX */
+    selectInput(MUX_SERVO(0));
+    RCONbits.IPEN = 1;
+    T0CON = T0CON_STOPPED;
+    T2CON = 0;
+    TMR1 = (word)(65536UL - TMR1_PERIOD_TCY);
+    T1CON = 0x81; /* RD16, 1:1, Fosc/4, TMR1ON */
+    IPR1bits.TMR1IP = 1;
+    IPR1bits.TMR2IP = 1;
+    IPR1bits.ADIP = 1;
+    INTCON2bits.TMR0IP = 1;
+    PIE1bits.TMR1IE = 1;
+    PIE1bits.TMR2IE = 1;
+    PIE1bits.ADIE = 1;
+    INTCONbits.TMR0IE = 1;
+    INTCONbits.GIEH = 1;
+}
+
+/* Timer2 first: its LATC write, the fall edge, sits at a fixed offset from
+ * the interrupt whatever the step's comparisons found (F4). */
+void __interrupt(high_priority) highISR(void) {
+    if (PIR1bits.TMR2IF) {
+        LATC = latcNext;
+        PIR1bits.TMR2IF = 0;
+        fallZoneStep();
+        return;
+    }
+    if (PIR1bits.TMR1IF)
+        timer1Handler();
+    if (INTCONbits.TMR0IF)
+        timer0Handler();
+    if (PIR1bits.ADIF) {
+        PIR1bits.ADIF = 0;
+        updateServoMeasures();
+    }
+}
+
+/* Manual Fig. 9: each actuation packet is answered with its sensor packet. */
+void __interrupt(low_priority) lowISR(void) {
+    if (PIR3bits.RXB0IF) {
+        PIR3bits.RXB0IF = 0;
+        if (receiveCanMessage(0))
+            sendCanMessage(0);
+    }
+    if (PIR3bits.RXB1IF) {
+        PIR3bits.RXB1IF = 0;
+        if (receiveCanMessage(1))
+            sendCanMessage(1);
+    }
+}

@@ -1,0 +1,31 @@
+/* Slave: the SCU's main program (manual Fig. 6).  Start-up, calibration,
+ * then one pass of trajectories and controllers per PWM period; RB0 is high
+ * while that work runs, so a scope (or a test) sees the load per period. */
+#include <xc.h>
+
+#include "CAN.h"
+#include "GLOBAL.h"
+#include "PIC2.h"
+#include "SERVO.h"
+#include "TRAJECTORY.h"
+
+void main(void) {
+    initGlobal();
+    initPic();
+    initCan();
+    calibration();
+    initTrajectory();
+    initController();
+    for (;;) {
+        waitTick();
+        LATBbits.LATB0 = 1;
+        trajectory();
+        controller();
+#if defined(CONTROL_EXTRA_US)
+        /* Stands for more user code: the overload configuration (F11). */
+        delay(CONTROL_EXTRA_US);
+#endif
+        checkCan();
+        LATBbits.LATB0 = 0;
+    }
+}

@@ -1,0 +1,50 @@
+// The slave's software PWM (docs/slave-firmware.md, F2-F4): period and
+// pulse widths in Tcy from RC0..RC2's recorded edges, angles commanded over
+// CAN by the master stand-in.
+#include "slave_support.h"
+
+#include <gtest/gtest.h>
+
+using namespace pic18;
+using namespace pic18::test;
+
+namespace {
+
+// Pulse width = K + PWM_STEP_TCY x (position + 90) Tcy (F4).
+constexpr uint64_t kK = 9960;
+constexpr uint64_t kStep = 56;
+
+constexpr uint64_t expected_width(int deg) { return kK + kStep * static_cast<uint64_t>(deg + 90); }
+static_assert(expected_width(0) == 15000, "0 degrees is a 1.500 ms pulse");
+
+} // namespace
+
+TEST(SlavePwm, PeriodAndWidthAreExactOnAllChannels) {
+    SlaveRig rig(rig_config("slave_nominal"));
+    rig.master().actuate(0, 0, kOpenLoop, {-90, 0, 90});
+    rig.run_for_ms(kCalibratedMs);
+    PwmRecorders rec(rig);
+    const std::array<std::array<int, 3>, 4> commands{{{-90, 0, 90}, {-45, 30, 7}, {-1, 1, 89}, {60, -60, -89}}};
+    for (const auto &deg : commands) {
+        rig.master().actuate(rig.now(), 0, kOpenLoop, deg);
+        rig.run_for_ms(60); // the packet, the trajectory's free step, one pulse latched
+        uint64_t from = rig.now();
+        rig.run_for_ms(200);
+        for (int i = 0; i < 3; ++i) {
+            auto p = pulses_from(rec[i], from);
+            ASSERT_GE(p.size(), 9u) << "channel " << i;
+            for (const Pulse &q : p)
+                EXPECT_EQ(q.width(), expected_width(deg[static_cast<std::size_t>(i)]))
+                    << "channel " << i << " at " << deg[static_cast<std::size_t>(i)] << " degrees, rise " << q.rise;
+        }
+    }
+    for (int i = 0; i < 3; ++i) {
+        auto all = pulses(rec[i]);
+        ASSERT_GE(all.size(), 50u);
+        for (std::size_t k = 1; k < all.size(); ++k)
+            EXPECT_EQ(all[k].rise - all[k - 1].rise, kPeriodTcy) << "channel " << i << " pulse " << k;
+        EXPECT_EQ(all.front().rise, pulses(rec[0]).front().rise) << "one LATC write raises all three";
+    }
+    EXPECT_EQ(rig.mcu().irq().lost(Irq::TMR2), 0u);
+    EXPECT_EQ(rig.mcu().irq().lost(Irq::TMR1), 0u);
+}
