@@ -14,3 +14,10 @@ add_executable(test_control_unit test_mymaths.cpp test_data.cpp test_trajectory.
 target_link_libraries(test_control_unit PRIVATE control_modules_host pic18plant GTest::gtest_main)
 target_compile_definitions(test_control_unit PRIVATE PIC18_PLANT_DIR="${PROJECT_SOURCE_DIR}/plant")
 gtest_discover_tests(test_control_unit PROPERTIES LABELS unit)
+
+# The control loop in the loop: the slave firmware on the slave rig.
+add_executable(test_control_loop test_closed_loop.cpp)
+target_link_libraries(test_control_loop PRIVATE pic18boards GTest::gtest_main)
+target_compile_definitions(test_control_loop PRIVATE SLAVE_FIRMWARE="$<TARGET_PROPERTY:slave,FIRMWARE_FILE>")
+add_dependencies(test_control_loop slave)
+fil_tests(test_control_loop test_closed_loop.cpp)
