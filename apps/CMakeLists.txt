@@ -1,1 +1,2 @@
 add_subdirectory(pic18sim)
+add_subdirectory(scope)

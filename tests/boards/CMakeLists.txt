@@ -2,10 +2,46 @@
 set(boards_fw_includes ${PROJECT_SOURCE_DIR}/firmware/common ${PROJECT_SOURCE_DIR}/tests/fil/fw)
 pic18_add_firmware(boards_rig_wiring SOURCES fw/rig_wiring.c INCLUDE_DIRS ${boards_fw_includes})
 pic18_add_firmware(boards_can_answer SOURCES fw/can_answer.c INCLUDE_DIRS ${boards_fw_includes})
+pic18_add_firmware(boards_pwm3 SOURCES fw/pwm3.c INCLUDE_DIRS ${boards_fw_includes})
 
 add_executable(test_boards test_master_standin.cpp test_slave_rig.cpp)
 target_link_libraries(test_boards PRIVATE pic18boards GTest::gtest_main)
 target_compile_definitions(test_boards PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   PLANT_DIR="${PROJECT_SOURCE_DIR}/plant")
-add_dependencies(test_boards boards_rig_wiring boards_can_answer)
+add_dependencies(test_boards boards_rig_wiring boards_can_answer boards_pwm3)
 gtest_discover_tests(test_boards PROPERTIES LABELS unit)
+
+add_executable(test_scope test_scope.cpp)
+target_link_libraries(test_scope PRIVATE scopelib GTest::gtest_main)
+gtest_discover_tests(test_scope PROPERTIES LABELS unit)
+
+# apps/scope end to end (scope_check.py; errors through tests/cli/cli_check.py).
+set(scope $<TARGET_FILE:scope>)
+set(scope_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_check.py)
+set(scope_error ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/cli_check.py error ${scope})
+set(pwm3 ${CMAKE_CURRENT_BINARY_DIR}/boards_pwm3.so)
+function(scope_test name)
+  add_test(NAME cli_scope_${name} COMMAND ${ARGN})
+  set_tests_properties(cli_scope_${name} PROPERTIES LABELS cli)
+endfunction()
+scope_test(help ${scope_check} help ${scope})
+scope_test(table ${scope_check} table ${scope} ${pwm3} 200016)
+scope_test(png ${scope_check} png ${scope} ${pwm3})
+scope_test(vcd ${scope_check} vcd ${scope} ${pwm3})
+scope_test(deterministic ${scope_check} deterministic ${scope} ${pwm3})
+set_tests_properties(cli_scope_deterministic PROPERTIES LABELS "cli;timing")
+scope_test(unknown_option ${scope_error} 2 "^scope: unknown option '--frobnicate'" --frobnicate)
+scope_test(bad_seconds ${scope_error} 2 "--seconds wants a number of seconds > 0" --seconds -1)
+scope_test(unknown_board ${scope_error} 2 "unknown board 'master' .boards: slave, slave-silent." --board master)
+scope_test(unknown_signal ${scope_error} 2 "unknown signal 'RD0' in --trace" --trace RC0,RD0)
+scope_test(unwritable_vcd ${scope_error} 2 "cannot write /nonexistent/s.vcd"
+           --firmware ${pwm3} --vcd /nonexistent/s.vcd)
+scope_test(unwritable_png ${scope_error} 2 "cannot write /nonexistent/s.png"
+           --firmware ${pwm3} --png /nonexistent/s.png)
+scope_test(missing_firmware ${scope_error} 1 "nope.so: cannot open" --firmware ${CMAKE_CURRENT_BINARY_DIR}/nope.so)
+scope_test(bad_scu ${scope_error} 2 "--scu wants an SCU id 0..7, not '9'" --scu 9)
+# The slave firmware (target `slave`, firmware/slave) on the default board.
+if(TARGET slave)
+  scope_test(slave_default_board ${scope_check} slave ${scope})
+  set_tests_properties(cli_scope_slave_default_board PROPERTIES LABELS "cli;timing")
+endif()

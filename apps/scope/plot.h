@@ -1,0 +1,31 @@
+// The scope's picture: one lane per trace (digital as a 0/1 trace, analog
+// as a line scaled to its own range), labels on the left, a time axis at
+// the bottom.
+#pragma once
+
+#include "png.h"
+#include "recorder.h"
+
+#include <string>
+#include <vector>
+
+namespace scope {
+
+// Exactly one of the two recorders is set.
+struct PlotTrace {
+    std::string name;
+    const pic18::EdgeRecorder *digital = nullptr;
+    const pic18::AnalogRecorder *analog = nullptr;
+};
+
+constexpr int kPlotColumns = 1000; // pixels across the time axis
+
+// `end_cycle` > 0 is the run's length; `tcy_ps` labels the axis in time.
+IndexedImage render_plot(const std::vector<PlotTrace> &traces, uint64_t end_cycle, uint64_t tcy_ps,
+                         const std::string &title);
+
+// The axis' tick step in seconds: 1, 2 or 5 times a power of ten giving at
+// most ten steps over `seconds`.
+double tick_step(double seconds);
+
+} // namespace scope

@@ -1,0 +1,52 @@
+// Rasterising: a canvas of palette indices with lines and text, and the
+// reduction of a recorded trace to one span per pixel column.
+#pragma once
+
+#include "png.h"
+#include "recorder.h"
+
+#include <string_view>
+#include <vector>
+
+namespace scope {
+
+class Canvas {
+public:
+    Canvas(int width, int height, uint8_t background);
+    int width() const { return width_; }
+    int height() const { return height_; }
+    uint8_t at(int x, int y) const { return pixels_.at(index(x, y)); }
+
+    // Everything is clipped to the canvas; ends are inclusive.
+    void set(int x, int y, uint8_t colour);
+    void hline(int x0, int x1, int y, uint8_t colour);
+    void vline(int x, int y0, int y1, uint8_t colour);
+    // The 5x7 font, one pixel between characters; returns the x after it.
+    int text(int x, int y, std::string_view s, uint8_t colour);
+    static int text_width(std::string_view s);
+
+    IndexedImage image(std::vector<std::array<uint8_t, 3>> palette) const;
+
+private:
+    std::size_t index(int x, int y) const;
+
+    int width_, height_;
+    std::vector<uint8_t> pixels_;
+};
+
+// What a digital trace does within one column: the levels it shows.
+struct LevelSpan {
+    bool low = false, high = false;
+};
+// Column x covers cycles [x * end / columns, (x + 1) * end / columns).
+std::vector<LevelSpan> digital_columns(bool initial, const std::vector<pic18::Edge> &edges, uint64_t end,
+                                       int columns);
+
+// The lowest and highest value an analog trace has within one column (the
+// value held from before the column counts).
+struct ValueSpan {
+    double min = 0, max = 0;
+};
+std::vector<ValueSpan> analog_columns(const std::vector<pic18::AnalogSample> &samples, uint64_t end, int columns);
+
+} // namespace scope

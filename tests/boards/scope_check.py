@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""End-to-end checks of apps/scope.  Usage: scope_check.py CHECK SCOPE [ARGS...]
+  help                      --help lists every option and signal name
+  table FW PERIOD_TCY       three PWM rows each of period and width, periods PERIOD_TCY
+  png FW                    the PNG decodes (zlib, struct): chunk CRCs, size, both trace colours
+  vcd FW                    wires for pins, reals for analog signals
+  deterministic FW          two runs, and one without spin fast-forward, give the same outputs
+  slave                     the slave firmware on the default board: 20 ms periods, 1-2 ms pulses"""
+import os
+import re
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+SILENT = ["--board", "slave-silent"]
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    if r.returncode != 0:
+        fail(f"{cmd}: exit {r.returncode}: {r.stderr}")
+    return r.stdout
+
+
+def rows(out):
+    """{(channel, kind): [count, min us, mean us, max us, jitter us, min, mean, max, jitter Tcy]}"""
+    table = {}
+    for line in out.splitlines():
+        m = re.match(r"(servo\d) +(RC\d) +(period|width) +(.*)$", line)
+        if m:
+            table[(m.group(1), m.group(3))] = [float(v) for v in m.group(4).split()]
+    return table
+
+
+def help_lists_everything(scope):
+    out = run([scope, "--help"])
+    for word in ("--board", "--seconds", "--vcd", "--png", "--trace", "--firmware", "--scu", "--no-spin-ff",
+                 "--help", "slave-silent", "RA0-RA5", "AN0", "servo0", "FL", "FR", "RL", "RR", "jitter"):
+        if word not in out:
+            fail(f"--help does not mention {word}")
+    print("ok: --help lists every option and signal")
+
+
+def table_has_three_channels(scope, fw, period):
+    out = run([scope, *SILENT, "--firmware", fw, "--seconds", "0.2"])
+    t = rows(out)
+    for ch in ("servo0", "servo1", "servo2"):
+        p, w = t.get((ch, "period")), t.get((ch, "width"))
+        if not p or not w:
+            fail(f"no rows for {ch}:\n{out}")
+        if p[0] < 8 or p[5] != float(period) or p[7] != float(period) or p[8] != 0:
+            fail(f"{ch} period row {p}, wanted {period} Tcy without jitter")
+        if abs(p[2] - float(period) / 10) > 1e-3:
+            fail(f"{ch} period {p[2]} us is not {period} Tcy at 100 ns")
+        if not 1000 <= w[2] <= 2100:
+            fail(f"{ch} pulse width {w[2]} us is not 1-2 ms")
+    print(f"ok: three channels, period {period} Tcy")
+
+
+def png_chunks(data):
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        fail("no PNG signature")
+    at, chunks = 8, []
+    while at < len(data):
+        n, kind = struct.unpack(">I4s", data[at:at + 8])
+        body = data[at + 8:at + 8 + n]
+        (crc,) = struct.unpack(">I", data[at + 8 + n:at + 12 + n])
+        if crc != zlib.crc32(kind + body):
+            fail(f"bad CRC in {kind}")
+        chunks.append((kind, body))
+        at += 12 + n
+    return chunks
+
+
+def png_decodes(scope, fw):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "s.png")
+        run([scope, *SILENT, "--firmware", fw, "--seconds", "0.1", "--png", path, "--trace", "RC0,RC1,servo0"])
+        data = open(path, "rb").read()
+    chunks = png_chunks(data)
+    if [k for k, _ in chunks] != [b"IHDR", b"PLTE", b"IDAT", b"IEND"]:
+        fail(f"chunks {[k for k, _ in chunks]}")
+    w, h, depth, ctype = struct.unpack(">IIBB", chunks[0][1][:10])
+    raw = zlib.decompress(chunks[2][1])
+    if (depth, ctype) != (8, 3) or len(raw) != h * (w + 1):
+        fail(f"{w}x{h} depth {depth} type {ctype}: {len(raw)} bytes of rows")
+    rows_ = [raw[y * (w + 1):(y + 1) * (w + 1)] for y in range(h)]
+    if any(r[0] != 0 for r in rows_):
+        fail("a row with a filter other than none")
+    colours = {p for r in rows_ for p in r[1:]}
+    if not {1, 3, 4} <= colours:
+        fail(f"colours used {sorted(colours)}: text, digital or analog trace missing")
+    print(f"ok: {w}x{h} PNG of {len(data)} bytes decodes, {len(colours)} colours")
+
+
+def vcd_declares(scope, fw):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "s.vcd")
+        run([scope, *SILENT, "--firmware", fw, "--seconds", "0.05", "--vcd", path, "--trace", "RC0,RB0,AN0,FL"])
+        text = open(path).read()
+    for decl in ("$var wire 1 ! RC0 $end", "$var wire 1 \" RB0 $end", "$var real 64 # AN0 $end",
+                 "$var real 64 $ FL $end", "$timescale 100 ns $end"):
+        if decl not in text:
+            fail(f"VCD lacks {decl!r}")
+    if not re.search(r"^r1\.\d+ #$", text, re.M):
+        fail("no AN0 value near the servo line's 1..2 V")
+    print(f"ok: VCD of {len(text)} bytes declares wires and reals")
+
+
+def outputs(scope, fw, tmp, tag, extra):
+    vcd, png = os.path.join(tmp, tag + ".vcd"), os.path.join(tmp, tag + ".png")
+    out = run([scope, *SILENT, "--firmware", fw, "--seconds", "0.1", "--vcd", vcd, "--png", png, *extra])
+    out = "\n".join(l for l in out.splitlines() if not l.startswith("wall time"))
+    return open(vcd, "rb").read(), open(png, "rb").read(), out
+
+
+def deterministic(scope, fw):
+    with tempfile.TemporaryDirectory() as tmp:
+        a = outputs(scope, fw, tmp, "a", [])
+        b = outputs(scope, fw, tmp, "b", [])
+        c = outputs(scope, fw, tmp, "c", ["--no-spin-ff"])
+    if a != b:
+        fail("two runs gave different outputs")
+    if a != c:
+        fail("--no-spin-ff gave different outputs")
+    print(f"ok: identical VCD ({len(a[0])} bytes), PNG ({len(a[1])} bytes) and table")
+
+
+def slave_default_board(scope):
+    out = run([scope, "--seconds", "0.5"])
+    t = rows(out)
+    for ch in ("servo0", "servo1", "servo2"):
+        p, w = t.get((ch, "period")), t.get((ch, "width"))
+        if not p or not w or p[0] < 20:
+            fail(f"{ch}: too few periods:\n{out}")
+        if abs(p[2] - 20000) > 20:
+            fail(f"{ch} mean period {p[2]} us, not 20 ms:\n{out}")
+        if not (900 <= w[1] and w[3] <= 2100):
+            fail(f"{ch} pulse widths {w[1]}..{w[3]} us outside 1-2 ms:\n{out}")
+    print("ok: the slave firmware's three channels at 20 ms")
+    print(out)
+
+
+def main():
+    check, scope, args = sys.argv[1], sys.argv[2], sys.argv[3:]
+    checks = {"help": help_lists_everything, "table": table_has_three_channels, "png": png_decodes,
+              "vcd": vcd_declares, "deterministic": deterministic, "slave": slave_default_board}
+    if check not in checks:
+        fail(f"unknown check {check}")
+    checks[check](scope, *args)
+
+
+if __name__ == "__main__":
+    main()

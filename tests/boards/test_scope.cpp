@@ -1,0 +1,235 @@
+// The scope's pure parts: PWM statistics from edges, CRC-32 / Adler-32 and
+// the PNG's structure, rasterising traces into columns, the time axis, the
+// options; and the analog recorder behind its analog traces.
+#include "options.h"
+#include "plot.h"
+#include "png.h"
+#include "pwm_stats.h"
+#include "raster.h"
+#include "recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+using namespace scope;
+using pic18::Edge;
+
+namespace {
+
+uint32_t be32(const Bytes &b, std::size_t at) {
+    return uint32_t(b[at]) << 24 | uint32_t(b[at + 1]) << 16 | uint32_t(b[at + 2]) << 8 | b[at + 3];
+}
+
+std::string message(const std::vector<std::string> &args) {
+    try {
+        parse_options(args);
+    } catch (const UsageError &e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST(PwmStats, PeriodsWidthsAndJitterInCycles) {
+    std::vector<Edge> e{{100, true}, {110, false}, {300, true}, {313, false}, {502, true}, {512, false}};
+    PwmStats s = pwm_stats(false, e);
+    EXPECT_EQ(s.period.count, 2u);
+    EXPECT_EQ(s.period.min, 200u);
+    EXPECT_EQ(s.period.max, 202u);
+    EXPECT_DOUBLE_EQ(s.period.mean, 201);
+    EXPECT_EQ(s.period.jitter(), 2u);
+    EXPECT_EQ(s.width.count, 3u);
+    EXPECT_EQ(s.width.min, 10u);
+    EXPECT_EQ(s.width.max, 13u);
+    EXPECT_DOUBLE_EQ(s.width.mean, 11);
+}
+
+TEST(PwmStats, APinHighFromTheStartHasNoFirstWidth) {
+    PwmStats s = pwm_stats(true, {{50, false}, {100, true}, {120, false}});
+    EXPECT_EQ(s.width.count, 1u);
+    EXPECT_EQ(s.width.min, 20u);
+    EXPECT_EQ(s.period.count, 0u);
+    PwmStats none = pwm_stats(false, {});
+    EXPECT_EQ(none.width.count, 0u);
+    EXPECT_EQ(none.period.jitter(), 0u);
+}
+
+// The check values of the two checksums' specifications' usual test strings.
+TEST(Png, ChecksumsOfKnownStrings) {
+    std::string a = "123456789", b = "Wikipedia";
+    EXPECT_EQ(crc32(reinterpret_cast<const uint8_t *>(a.data()), a.size()), 0xCBF43926u);
+    EXPECT_EQ(adler32(reinterpret_cast<const uint8_t *>(b.data()), b.size()), 0x11E60398u);
+    EXPECT_EQ(adler32(nullptr, 0), 1u);
+    // Longer than the 5552 bytes between reductions.
+    Bytes ff(100000, 0xFF);
+    uint32_t s1 = (1 + 100000u * 255) % 65521, s2 = 0;
+    for (uint64_t k = 1; k <= 100000; ++k)
+        s2 = static_cast<uint32_t>((s2 + 1 + k * 255) % 65521);
+    EXPECT_EQ(adler32(ff.data(), ff.size()), s2 << 16 | s1);
+}
+
+TEST(Png, ChunksHeaderAndZlibFraming) {
+    IndexedImage im{3, 2, {{0, 0, 0}, {255, 0, 0}}, {0, 1, 0, 1, 1, 1}};
+    Bytes png = encode_png(im);
+    EXPECT_EQ(Bytes(png.begin(), png.begin() + 8), (Bytes{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'}));
+    std::vector<std::string> types;
+    std::size_t at = 8;
+    while (at < png.size()) {
+        uint32_t n = be32(png, at);
+        types.emplace_back(png.begin() + static_cast<long>(at) + 4, png.begin() + static_cast<long>(at) + 8);
+        EXPECT_EQ(be32(png, at + 8 + n), crc32(png.data() + at + 4, n + 4)) << types.back();
+        if (types.back() == "IHDR") {
+            EXPECT_EQ(be32(png, at + 8), 3u);
+            EXPECT_EQ(be32(png, at + 12), 2u);
+            EXPECT_EQ(png[at + 16], 8);
+            EXPECT_EQ(png[at + 17], 3);
+        }
+        if (types.back() == "IDAT") {
+            EXPECT_EQ((png[at + 8] * 256 + png[at + 9]) % 31, 0);
+            Bytes raw{0, 0, 1, 0, 0, 1, 1, 1};
+            EXPECT_EQ(be32(png, at + 8 + n - 4), adler32(raw.data(), raw.size()));
+        }
+        at += 12 + n;
+    }
+    EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "PLTE", "IDAT", "IEND"}));
+}
+
+// Long runs shrink to a few bytes; a byte sequence without repeats costs
+// about its own length (8 or 9 bits a literal).
+TEST(Png, DeflateCompressesRuns) {
+    EXPECT_LT(zlib_compress(Bytes(100000, 7)).size(), 1200u);
+    Bytes ramp;
+    for (int i = 0; i < 256; ++i)
+        ramp.push_back(static_cast<uint8_t>(i));
+    std::size_t n = zlib_compress(ramp).size();
+    EXPECT_GT(n, 256u);
+    EXPECT_LT(n, 300u);
+}
+
+TEST(Png, BadImagesAreRefused) {
+    EXPECT_THROW(encode_png({0, 1, {{0, 0, 0}}, {}}), std::invalid_argument);
+    EXPECT_THROW(encode_png({2, 2, {{0, 0, 0}}, {0, 0, 0}}), std::invalid_argument);
+    EXPECT_THROW(encode_png({1, 1, {}, {0}}), std::invalid_argument);
+    EXPECT_THROW(encode_png({1, 1, {{0, 0, 0}}, {1}}), std::invalid_argument);
+}
+
+// Ten columns of 10 cycles: an edge inside a column shows both levels.
+TEST(Raster, DigitalColumnsShowTheLevelsOfEachColumn) {
+    auto cols = digital_columns(false, {{25, true}, {30, false}, {75, true}}, 100, 10);
+    std::string shape;
+    for (const LevelSpan &s : cols)
+        shape += s.low && s.high ? '|' : s.high ? '^' : '_';
+    EXPECT_EQ(shape, "__|____|^^");
+}
+
+TEST(Raster, AnalogColumnsSpanTheirMinAndMax) {
+    std::vector<pic18::AnalogSample> s{{0, 1.0}, {15, 3.0}, {17, 0.5}, {40, 2.0}};
+    auto cols = analog_columns(s, 50, 5);
+    EXPECT_DOUBLE_EQ(cols[0].min, 1.0);
+    EXPECT_DOUBLE_EQ(cols[0].max, 1.0);
+    EXPECT_DOUBLE_EQ(cols[1].min, 0.5);
+    EXPECT_DOUBLE_EQ(cols[1].max, 3.0);
+    EXPECT_DOUBLE_EQ(cols[2].max, 0.5);
+    EXPECT_DOUBLE_EQ(cols[4].min, 0.5);
+    EXPECT_DOUBLE_EQ(cols[4].max, 2.0);
+    EXPECT_THROW(analog_columns({}, 50, 5), std::invalid_argument);
+}
+
+// The glyph of '1': its stem in the middle column, its foot three wide.
+TEST(Raster, TextDrawsTheFontsGlyphs) {
+    Canvas c(20, 10, 0);
+    EXPECT_EQ(c.text(1, 1, "1", 5), 7);
+    for (int r = 1; r <= 7; ++r)
+        EXPECT_EQ(c.at(3, r), 5) << r;
+    EXPECT_EQ(c.at(2, 7), 5);
+    EXPECT_EQ(c.at(4, 7), 5);
+    EXPECT_EQ(c.at(1, 4), 0);
+    EXPECT_EQ(Canvas::text_width("abc"), 17);
+}
+
+TEST(Plot, TickStepsAreOneTwoOrFive) {
+    EXPECT_DOUBLE_EQ(tick_step(1.0), 0.1);
+    EXPECT_DOUBLE_EQ(tick_step(0.5), 0.05);
+    EXPECT_DOUBLE_EQ(tick_step(0.03), 0.005);
+    EXPECT_NEAR(tick_step(0.0021), 0.0005, 1e-15);
+}
+
+TEST(Plot, LanesForEachTrace) {
+    pic18::Pin pin("RC0");
+    pic18::EdgeRecorder rec(pin, "RC0");
+    pin.drive_external(500, true);
+    pic18::AnalogNet net("servo0");
+    net.drive(0, 1.0, 100);
+    pic18::AnalogRecorder a(net, "servo0", 10);
+    net.drive(600, 2.0, 100);
+    a.finish(1000);
+    IndexedImage im = render_plot({{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}}, 1000, 100'000, "t");
+    EXPECT_EQ(im.width, 100 + kPlotColumns + 16);
+    EXPECT_EQ(im.height, 20 + 28 + 72 + 30);
+    EXPECT_NO_THROW(encode_png(im));
+}
+
+TEST(ScopeOptions, DefaultsAndValues) {
+    ScopeOptions o = parse_options({});
+    EXPECT_EQ(o.board, "slave");
+    EXPECT_DOUBLE_EQ(o.seconds, 1.0);
+    EXPECT_EQ(o.signals.front(), "RC0");
+    o = parse_options({"--board", "slave-silent", "--seconds", "0.25", "--trace", "RA5,FL,servo2", "--scu", "7",
+                       "--vcd", "a.vcd", "--png", "a.png", "--firmware", "f.so", "--no-spin-ff"});
+    EXPECT_EQ(o.board, "slave-silent");
+    EXPECT_DOUBLE_EQ(o.seconds, 0.25);
+    EXPECT_EQ(o.signals, (std::vector<std::string>{"RA5", "FL", "servo2"}));
+    EXPECT_EQ(o.scu, 7);
+    EXPECT_EQ(o.vcd_path, "a.vcd");
+    EXPECT_EQ(o.png_path, "a.png");
+    EXPECT_EQ(o.firmware, "f.so");
+    EXPECT_FALSE(o.spin_fast_forward);
+}
+
+TEST(ScopeOptions, BadOptionsSayWhy) {
+    EXPECT_EQ(message({"--frob"}), "unknown option '--frob' (see --help)");
+    EXPECT_EQ(message({"--seconds", "0"}), "--seconds wants a number of seconds > 0 and at most 3600, not '0'");
+    EXPECT_EQ(message({"--seconds", "1x"}), "--seconds wants a number of seconds > 0 and at most 3600, not '1x'");
+    EXPECT_EQ(message({"--seconds"}), "--seconds needs a value (see --help)");
+    EXPECT_EQ(message({"--board", "master"}), "unknown board 'master' (boards: slave, slave-silent)");
+    EXPECT_EQ(message({"--scu", "8"}), "--scu wants an SCU id 0..7, not '8'");
+    EXPECT_EQ(message({"--trace", "RC0,RA6"}).substr(0, 32), "unknown signal 'RA6' in --trace ");
+    EXPECT_EQ(message({"--trace", "RC0,"}).substr(0, 29), "unknown signal '' in --trace ");
+    EXPECT_EQ(message({"--trace", "FL,FL"}), "signal 'FL' is named twice in --trace");
+}
+
+// A wave is sampled on the grid from the drive that was in force, even
+// when the change comes later; constants only at their changes.
+TEST(AnalogRecorder, SamplesTheDriveInForceOnTheGrid) {
+    pic18::AnalogNet net("x");
+    pic18::AnalogRecorder r(net, "x", 10);
+    net.drive(5, 1.0, 100);
+    net.drive(23, [](uint64_t c) { return static_cast<double>(c); }, 100);
+    net.drive(47, 0.5, 100);
+    net.release(60);
+    r.finish(80);
+    std::vector<std::pair<uint64_t, double>> got;
+    for (const pic18::AnalogSample &s : r.samples())
+        got.emplace_back(s.cycle, s.volts);
+    EXPECT_EQ(got, (std::vector<std::pair<uint64_t, double>>{{0, 0}, {5, 1}, {23, 23}, {30, 30}, {40, 40}, {47, 0.5}}));
+}
+
+TEST(AnalogRecorder, VcdHasRealVariablesAfterTheWires) {
+    pic18::Pin pin("RC0");
+    pic18::EdgeRecorder e(pin, "RC0");
+    pic18::AnalogNet net("AN0");
+    net.drive(0, 1.5, 100);
+    pic18::AnalogRecorder a(net, "AN0", 10);
+    pin.drive_external(3, true);
+    net.drive(3, 2.25, 100);
+    a.finish(9);
+    std::ostringstream out;
+    pic18::write_vcd(out, 100'000, {&e}, {&a}, 9);
+    std::string vcd = out.str();
+    EXPECT_NE(vcd.find("$var wire 1 ! RC0 $end\n$var real 64 \" AN0 $end"), std::string::npos);
+    EXPECT_NE(vcd.find("$dumpvars\n0!\nr1.5 \"\n$end"), std::string::npos);
+    EXPECT_NE(vcd.find("#3\n1!\nr2.25 \"\n#9\n"), std::string::npos);
+}
