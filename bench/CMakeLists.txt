@@ -7,3 +7,10 @@ target_compile_definitions(pic18bench PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINA
   GPSIM_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gpsim/run-gpsim.sh")
 add_dependencies(pic18bench bench_t0_idle bench_t0_busy)
 set_target_properties(pic18bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# One slave with its plant (scripts/run-bench runs it after pic18bench).
+add_executable(pic18bench-slave slave_bench.cpp)
+target_link_libraries(pic18bench-slave PRIVATE pic18boards)
+target_compile_definitions(pic18bench-slave PRIVATE SLAVE_FIRMWARE="$<TARGET_PROPERTY:slave,FIRMWARE_FILE>")
+add_dependencies(pic18bench-slave slave)
+set_target_properties(pic18bench-slave PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -2,9 +2,11 @@
 // master stand-in sends actuation packets, the simulated servos and leg
 // answer through the multiplexer and the ADC.  Tolerances: docs/control.md
 // (K12).  Times are simulated: the rig's cycles.
+#include "recorder.h"
 #include "slave_rig.h"
 
 #include "protocol.h"
+#include "slave_pins.h"
 
 #include <gtest/gtest.h>
 
@@ -231,4 +233,38 @@ TEST(ControlLoop, BalanceVelocityIsLimited) {
     std::array<double, 2> fast = balance_rates(REACTION_CONTROL, 200, kFrontHeavy);
     EXPECT_GT(fast[0], 40);
     EXPECT_LT(fast[0], 52);
+}
+
+// The main loop's work per period (RB0 high: trajectory, controller,
+// checkCan and the ISRs that fall inside) stays under a quarter of the 20 ms
+// period with every controller busy (a trajectory running, the foot loaded
+// unevenly, PID on), and deadlineError stays clear.  Measured figures:
+// docs/control.md (K13).
+TEST(ControlLoop, EveryControllersWorkFitsAQuarterOfThePeriod) {
+    constexpr uint64_t kQuarterPeriod = 200'000 / 4;
+    for (uint8_t control : {NO_CONTROL, LOCOMOTION_CONTROL, REACTION_CONTROL, BALANCE_CONTROL}) {
+        Bench b;
+        b.calibrate({0, 0, 0}, control);
+        b.param(PARAM_KP, {4, 4, 4});
+        b.param(PARAM_KI, {2, 2, 2});
+        b.param(PARAM_PIDON, {1, 1, 1});
+        b.actuate(kOn | control, {40, 0, 0}, {50, 0, 0});
+        b.rig.set_foot_forces(b.rig.now(), kFrontHeavy);
+        EdgeRecorder busy(b.rig.mcu().pin("RB" + std::to_string(PIN_BUSY_BIT)), "busy");
+        b.rig.run_for_ms(1000);
+        uint64_t rise = 0, most = 0;
+        int periods = 0;
+        for (const Edge &e : busy.edges()) {
+            if (e.level) {
+                rise = e.cycle;
+            } else if (rise) {
+                most = std::max(most, e.cycle - rise);
+                ++periods;
+            }
+        }
+        EXPECT_GE(periods, 49) << "control type " << int(control);
+        EXPECT_LT(most, kQuarterPeriod) << "control type " << int(control);
+        SensorPacket0 s = b.report(kOn | control, {40, 0, 0}, {50, 0, 0});
+        EXPECT_FALSE(s.state & STATE_DEADLINE_ERROR) << "control type " << int(control);
+    }
 }
