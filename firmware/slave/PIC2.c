@@ -28,13 +28,14 @@
 #ifndef PWM_STEP_TCY
 #define PWM_STEP_TCY 56 /* 5.6 us, 1.008 degrees at 0.18 degrees/us */
 #endif
-#define FALL_ZONE_START 0xFF /* fallStep before the zone's first interrupt */
+#define FALL_ZONE_START 0xFF /* fallCount before the zone's first interrupt */
+#define FALL_EVENTS (N_SERVOS + 2) /* the zone start, one per duty, the end */
 /* The zone start: Timer2 at 1:16 and 1:3 interrupts 48 (ZONE_PR2 + 1) Tcy
  * after the rise handler starts it; ZONE_TRIM_TCY fine-tunes the first step
  * so that duty 90 (0 degrees) is a 1.500 ms pulse (F3). */
 #define ZONE_T2CON 0x16 /* T2OUTPS 1:3, TMR2ON, T2CKPS 1:16 */
 #define ZONE_PR2 204
-#define ZONE_TRIM_TCY 14
+#define ZONE_TRIM_TCY 8
 #define STEP_T2CON 0x04 /* 1:1, TMR2ON */
 
 #define T0CON_STOPPED 0x08 /* 16-bit, Fosc/4, no prescaler */
@@ -70,11 +71,17 @@ volatile word tickCount;
 
 /* Actuation. */
 static volatile byte duty[N_SERVOS];     /* servoActuation: fall step 0..180 */
-static byte pulseDuty[N_SERVOS];         /* latched at the rise */
 static volatile byte pwmMask;            /* PWM bits that rise, 0 when off */
 static byte latcIdle;                    /* LATC outside the pulses: mux select */
 static byte latcNext;                    /* LATC for the next fall step */
-static byte fallStep;
+/* The fall zone's Timer2 interrupts counted from 0 at the zone start; at
+ * count c the LATC value of step c is prepared, so only the counts where it
+ * changes are events: the zone start (0), each duty, the end (181).  The
+ * rise plans them; the steps take them from scalars, cheaper than indexing. */
+static byte fallCount;
+static byte planAt[FALL_EVENTS], planLatc[FALL_EVENTS];
+static byte eventAt, eventLatc;          /* the next event */
+static byte at1, latc1, at2, latc2, at3, latc3; /* the three after it */
 static byte overflow;                    /* Timer1 overflow within the period */
 static volatile byte overflowCount;      /* all Timer1 overflows, for wait */
 static volatile byte riseCount;
@@ -174,7 +181,7 @@ static void initLocal(void) {
         forceOffset[i] = 0;
     }
     latcIdle = 0;
-    fallStep = FALL_ZONE_START;
+    fallCount = FALL_ZONE_START;
     overflow = 0;
     riseCount = 0;
     tickSeen = 0;
@@ -273,31 +280,56 @@ static void updateServoMeasures(void) {
 #endif
 }
 
-/* Bits of the outputs whose pulse ends at `step`. */
-static byte fallMask(byte step) {
-    byte m = 0;
-    if (pulseDuty[0] == step)
-        m |= 1 << PIN_PWM_BIT(0);
-    if (pulseDuty[1] == step)
-        m |= 1 << PIN_PWM_BIT(1);
-    if (pulseDuty[2] == step)
-        m |= 1 << PIN_PWM_BIT(2);
-    return m;
+static void sortByDuty(const byte *d, byte *order, byte a, byte b) {
+    if (d[order[a]] > d[order[b]]) {
+        byte t = order[a];
+        order[a] = order[b];
+        order[b] = t;
+    }
+}
+
+/* This period's events from the duties latched at the rise (sorted, equal
+ * duties merged), the zone start first and the end last; slots after the
+ * end repeat it. */
+static void planFalls(byte latcHigh) {
+    byte d[N_SERVOS];
+    byte order[N_SERVOS] = {0, 1, 2};
+    byte i, n = 0;
+    for (i = 0; i < N_SERVOS; i++)
+        d[i] = duty[i];
+    sortByDuty(d, order, 0, 1);
+    sortByDuty(d, order, 1, 2);
+    sortByDuty(d, order, 0, 1);
+    planAt[0] = 0;
+    planLatc[0] = latcHigh;
+    for (i = 0; i < N_SERVOS; i++) {
+        byte di = d[order[i]];
+        if (di != planAt[n]) {
+            n++;
+            planAt[n] = di;
+            planLatc[n] = planLatc[n - 1];
+        }
+        planLatc[n] &= (byte)~(1 << PIN_PWM_BIT(order[i]));
+    }
+    for (n++; n < FALL_EVENTS; n++) {
+        planAt[n] = PWM_STEPS + 1;
+        planLatc[n] = latcIdle;
+    }
+    eventAt = planAt[0];
+    eventLatc = planLatc[0];
+    fallCount = FALL_ZONE_START;
 }
 
 /* At the rise: Timer2 to the fall zone's start, Timer0 to the sensing
  * window's first conversion (F5), this period's duties. */
 static void startPulse(void) {
-    byte i;
     PR2 = ZONE_PR2;
     TMR2 = 0;
     T2CON = ZONE_T2CON;
     T0CON = T0CON_STOPPED;
     TMR0 = TMR0_START;
     T0CON = T0CON_RUNNING;
-    for (i = 0; i < N_SERVOS; i++)
-        pulseDuty[i] = duty[i];
-    fallStep = FALL_ZONE_START;
+    planFalls(latcNext);
     sampleCount = 0;
     sampleServo = 0;
     tickCount++;
@@ -331,20 +363,38 @@ static void endPulse(void) {
     sampleExtraSensors();
 }
 
-/* After this step's LATC write: the next step's LATC value. */
-static void fallZoneStep(void) {
-    byte next;
-    if (fallStep == FALL_ZONE_START) {
-        startSteps();
-        next = 0;
-    } else if (fallStep == PWM_STEPS) {
+/* The zone start: Timer2 to steps, the rest of the plan to the queue. */
+static void startZone(void) {
+    startSteps();
+    eventAt = planAt[1];
+    eventLatc = planLatc[1];
+    at1 = planAt[2];
+    latc1 = planLatc[2];
+    at2 = planAt[3];
+    latc2 = planLatc[3];
+    at3 = planAt[4];
+    latc3 = planLatc[4];
+}
+
+static void nextEvent(void) {
+    eventAt = at1;
+    eventLatc = latc1;
+    at1 = at2;
+    latc1 = latc2;
+    at2 = at3;
+    latc2 = latc3;
+}
+
+/* A count where the next step's LATC value changes; counts 0 and 181 are
+ * the zone's start and end. */
+static void fallEvent(void) {
+    latcNext = eventLatc;
+    if ((byte)(fallCount - 1) < PWM_STEPS)
+        nextEvent();
+    else if (fallCount == 0)
+        startZone();
+    else
         endPulse();
-        return;
-    } else {
-        next = (byte)(fallStep + 1);
-    }
-    fallStep = next;
-    latcNext &= (byte)~fallMask(next);
 }
 
 static void timer0Handler(void) {
@@ -396,7 +446,8 @@ void __interrupt(high_priority) highISR(void) {
     if (PIR1bits.TMR2IF) {
         LATC = latcNext;
         PIR1bits.TMR2IF = 0;
-        fallZoneStep();
+        if (++fallCount == eventAt)
+            fallEvent();
         return;
     }
     if (PIR1bits.TMR1IF)

@@ -1,10 +1,16 @@
 # The slave firmware's timing regressions on the slave rig (boards/).
 slave_firmware(slave_nominal)
+# The fall zone's step shortened (PIC2.c PWM_STEP_TCY; nominal 56).
+set(slave_step_variants)
+foreach(step 48 40 32 28 24 20)
+  slave_firmware(slave_step${step} DEFINES PWM_STEP_TCY=${step})
+  list(APPEND slave_step_variants slave_step${step})
+endforeach()
 
-add_executable(test_slave test_pwm.cpp)
+add_executable(test_slave test_pwm.cpp test_fall_zone.cpp)
 target_link_libraries(test_slave PRIVATE pic18boards GTest::gtest_main)
 target_include_directories(test_slave PRIVATE ${PROJECT_SOURCE_DIR}/firmware/common)
 target_compile_definitions(test_slave PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(test_slave slave_nominal)
-gtest_add_tests(TARGET test_slave SOURCES test_pwm.cpp TEST_LIST slave_found)
+add_dependencies(test_slave slave_nominal ${slave_step_variants})
+gtest_add_tests(TARGET test_slave SOURCES test_pwm.cpp test_fall_zone.cpp TEST_LIST slave_found)
 set_tests_properties(${slave_found} PROPERTIES LABELS "fil;timing")
