@@ -1,8 +1,10 @@
 #include "bench.h"
 
 #include "protocol.h"
+#include "slave_pins.h"
 
 #include <algorithm>
+#include <map>
 
 namespace scope {
 
@@ -37,11 +39,14 @@ const pic18::EdgeRecorder &Bench::pin_recorder(const std::string &name) {
     return pins_.emplace_back(rig_->mcu().pin(name), name);
 }
 
-// Names as options.cpp lists them: AN0, then Y0..Y6 of the multiplexer.
+// AN0 is the pin; the others are multiplexer inputs (slave_pins.h).
 pic18::AnalogNet &Bench::analog_net(const std::string &name) {
-    const auto &names = analog_signal_names();
-    auto at = static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-    return at == 0 ? rig_->mcu().an(0) : rig_->mux().channel(at - 1);
+    static const std::map<std::string, int> inputs{
+        {"servo0", MUX_SERVO(0)}, {"servo1", MUX_SERVO(1)}, {"servo2", MUX_SERVO(2)}, {"FL", MUX_FORCE(0)},
+        {"FR", MUX_FORCE(1)},     {"RL", MUX_FORCE(2)},     {"RR", MUX_FORCE(3)}};
+    if (name == "AN0")
+        return rig_->mcu().an(PIN_MUX_ADC_CHANNEL);
+    return rig_->mux().channel(inputs.at(name));
 }
 
 std::vector<const pic18::EdgeRecorder *> Bench::digital() const {
