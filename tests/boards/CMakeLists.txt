@@ -13,6 +13,8 @@ gtest_discover_tests(test_boards PROPERTIES LABELS unit)
 
 add_executable(test_scope test_scope.cpp)
 target_link_libraries(test_scope PRIVATE scopelib GTest::gtest_main)
+target_compile_definitions(test_scope PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_scope boards_pwm3)
 gtest_discover_tests(test_scope PROPERTIES LABELS unit)
 
 # apps/scope end to end (scope_check.py; errors through tests/cli/cli_check.py).

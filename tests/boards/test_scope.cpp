@@ -1,6 +1,7 @@
 // The scope's pure parts: PWM statistics from edges, CRC-32 / Adler-32 and
 // the PNG's structure, rasterising traces into columns, the time axis, the
 // options; and the analog recorder behind its analog traces.
+#include "bench.h"
 #include "options.h"
 #include "plot.h"
 #include "png.h"
@@ -232,4 +233,26 @@ TEST(AnalogRecorder, VcdHasRealVariablesAfterTheWires) {
     EXPECT_NE(vcd.find("$var wire 1 ! RC0 $end\n$var real 64 \" AN0 $end"), std::string::npos);
     EXPECT_NE(vcd.find("$dumpvars\n0!\nr1.5 \"\n$end"), std::string::npos);
     EXPECT_NE(vcd.find("#3\n1!\nr2.25 \"\n#9\n"), std::string::npos);
+}
+
+// The bench's signal names reach the board's nets: servo lines and foot
+// sensors on the multiplexer's inputs, AN0 at the pin, pins shared with the
+// PWM table's recorders.
+TEST(Bench, SignalsAreTheBoardsNets) {
+    ScopeOptions o;
+    o.board = "slave-silent";
+    o.firmware = FIRMWARE_DIR "/boards_pwm3.so";
+    o.signals = {"servo2", "FL", "AN0", "RC1"};
+    Bench b(o);
+    b.rig().set_foot_forces(0, {6, 0, 0, 0});
+    b.run(1'000'000);
+    ASSERT_EQ(b.traces().size(), 4u);
+    const auto &servo2 = b.traces()[0].analog->samples();
+    EXPECT_DOUBLE_EQ(servo2.back().volts, b.rig().servo(2).line_volts(1'000'000));
+    EXPECT_GT(servo2.back().volts, 1.6); // on its way to +90 deg: 2.0 V
+    EXPECT_DOUBLE_EQ(b.traces()[1].analog->samples().back().volts, 1.5);
+    EXPECT_DOUBLE_EQ(b.traces()[2].analog->samples().front().volts, 1.5); // Y0: servo 0 at 0 deg
+    EXPECT_EQ(b.traces()[3].digital, &b.pwm(1));
+    EXPECT_EQ(b.pwm(1).edges().size(), 10u);
+    EXPECT_FALSE(b.commanding());
 }
