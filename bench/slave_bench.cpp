@@ -2,7 +2,7 @@
 // firmware, three servos, the leg, the multiplexer and the CAN bus with the
 // master stand-in.  Two phases, each timed on its own: the start-up
 // calibration (the first actuation packet, 2 s of settling, 25 sampled
-// periods: 2.62 simulated seconds), then one simulated second of a
+// periods and 3 for the filters' history: 2.6 simulated seconds), then one simulated second of a
 // trajectory under the locomotion PID (hip 0 -> 40 degrees in 50 ticks).
 // Prints simulated cycles per wall second and the real-time factor, with
 // spin-loop fast-forward on and off, then the main loop's work per period
@@ -24,7 +24,7 @@ using namespace pic18;
 namespace {
 
 constexpr uint8_t kOn = ACT0_PWM_ON | ACT0_FILTER_ON;
-constexpr double kCalibrationMs = 2620;
+constexpr double kCalibrationMs = 2600;
 
 SlaveRigConfig config(bool spin_ff) {
     SlaveRigConfig c;

@@ -6,6 +6,9 @@
 
 #define CALIBRATION_SETTLE_MS 2000
 #define CALIBRATION_SAMPLES 25
+/* Periods with the new offsets before the filters start, so that the
+ * median's history holds calibrated readings, not the uncalibrated ones. */
+#define FILTER_HISTORY_TICKS 3
 #define FORCE_ZERO 128
 /* PID commands and balance offsets are kept in 1/16 degree. */
 #define FRACTION_SHIFT 4
@@ -76,6 +79,8 @@ void calibration(void)
         servoOffset[i] = servoOffsetFrom(target[i], servoSum[i]);
     for (i = 0; i < N_SPECIAL_SENSORS; i++)
         forceOffset[i] = forceOffsetFrom(forceSum[i]);
+    for (i = 0; i < FILTER_HISTORY_TICKS; i++)
+        waitTick();
     statusFilter(true);
     sensors.sysStatus.calibrated = true;
 }

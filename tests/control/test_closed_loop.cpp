@@ -19,8 +19,9 @@ namespace {
 constexpr int kScu = 0;
 constexpr uint8_t kOn = ACT0_PWM_ON | ACT0_FILTER_ON;
 constexpr double kTickMs = 20;
-// calibration(): the first packet, 2 s of settling, 25 periods of samples.
-constexpr double kCalibrationMs = 2000 + 26 * kTickMs;
+// calibration(): the first packet, 2 s of settling, 25 periods of samples
+// and 3 to fill the filters' history, with a period to spare.
+constexpr double kCalibrationMs = 2000 + 30 * kTickMs;
 // A reported position against the shaft: the calibration takes the servo
 // to be at its pulse's angle while it rests anywhere in half its dead band
 // (0.72 degrees, HS-645MG), plus one ADC code (0.88 degrees) and the
