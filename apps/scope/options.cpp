@@ -123,7 +123,8 @@ the recording as a VCD and a PNG on request.
                     slave reports calibration, then a move to 30, -45, 20 deg
                     over 25 ticks (0.5 s).
                     slave-silent: the same board, the master sending nothing.
-  --seconds S       simulated time, > 0 and at most 3600 (default 1)
+  --seconds S       simulated time, > 0 and at most 3600 (default 4: the
+                    slave firmware calibrates, then the move starts)
   --vcd FILE        write the signals as a VCD, time unit 1 Tcy: pins as
                     1-bit wires, analog signals as real variables (volts)
   --png FILE        draw the signals as a PNG: pins as 0/1 lanes, analog

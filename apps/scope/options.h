@@ -14,7 +14,7 @@ public:
 
 struct ScopeOptions {
     std::string board = "slave";
-    double seconds = 1.0;
+    double seconds = 4.0; // the slave calibrates in about 2.6 s, then moves
     std::string vcd_path, png_path;
     std::vector<std::string> signals{"RC0", "RC1", "RC2", "RB0", "AN0", "servo0", "servo1", "servo2"};
     std::string firmware; // empty: the slave firmware of this build tree

@@ -176,7 +176,7 @@ TEST(Plot, LanesForEachTrace) {
 TEST(ScopeOptions, DefaultsAndValues) {
     ScopeOptions o = parse_options({});
     EXPECT_EQ(o.board, "slave");
-    EXPECT_DOUBLE_EQ(o.seconds, 1.0);
+    EXPECT_DOUBLE_EQ(o.seconds, 4.0);
     EXPECT_EQ(o.signals.front(), "RC0");
     o = parse_options({"--board", "slave-silent", "--seconds", "0.25", "--trace", "RA5,FL,servo2", "--scu", "7",
                        "--vcd", "a.vcd", "--png", "a.png", "--firmware", "f.so", "--no-spin-ff"});
