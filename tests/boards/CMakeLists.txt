@@ -45,5 +45,8 @@ scope_test(bad_scu ${scope_error} 2 "--scu wants an SCU id 0..7, not '9'" --scu 
 # The slave firmware (target `slave`, firmware/slave) on the default board.
 if(TARGET slave)
   scope_test(slave_default_board ${scope_check} slave ${scope})
-  set_tests_properties(cli_scope_slave_default_board PROPERTIES LABELS "cli;timing")
+  # Through calibration into the move: CAN traffic, the leg's loads, the cubic.
+  scope_test(slave_deterministic ${scope_check} deterministic ${scope} ${PROJECT_BINARY_DIR}/firmware/slave.so
+             slave 3.2)
+  set_tests_properties(cli_scope_slave_default_board cli_scope_slave_deterministic PROPERTIES LABELS "cli;timing")
 endif()

@@ -4,7 +4,8 @@
   table FW PERIOD_TCY       three PWM rows each of period and width, periods PERIOD_TCY
   png FW                    the PNG decodes (zlib, struct): chunk CRCs, size, both trace colours
   vcd FW                    wires for pins, reals for analog signals
-  deterministic FW          two runs, and one without spin fast-forward, give the same outputs
+  deterministic FW [BOARD SECONDS]  two runs, and one without spin fast-forward, give the same
+                            outputs (default: the silent board for 0.1 s)
   slave                     the slave firmware on the default board: 20 ms periods, 1-2 ms pulses"""
 import os
 import re
@@ -114,18 +115,19 @@ def vcd_declares(scope, fw):
     print(f"ok: VCD of {len(text)} bytes declares wires and reals")
 
 
-def outputs(scope, fw, tmp, tag, extra):
+def outputs(scope, args, tmp, tag, extra):
     vcd, png = os.path.join(tmp, tag + ".vcd"), os.path.join(tmp, tag + ".png")
-    out = run([scope, *SILENT, "--firmware", fw, "--seconds", "0.1", "--vcd", vcd, "--png", png, *extra])
+    out = run([scope, *args, "--vcd", vcd, "--png", png, *extra])
     out = "\n".join(l for l in out.splitlines() if not l.startswith("wall time"))
     return open(vcd, "rb").read(), open(png, "rb").read(), out
 
 
-def deterministic(scope, fw):
+def deterministic(scope, fw, board="slave-silent", seconds="0.1"):
+    args = ["--board", board, "--firmware", fw, "--seconds", seconds]
     with tempfile.TemporaryDirectory() as tmp:
-        a = outputs(scope, fw, tmp, "a", [])
-        b = outputs(scope, fw, tmp, "b", [])
-        c = outputs(scope, fw, tmp, "c", ["--no-spin-ff"])
+        a = outputs(scope, args, tmp, "a", [])
+        b = outputs(scope, args, tmp, "b", [])
+        c = outputs(scope, args, tmp, "c", ["--no-spin-ff"])
     if a != b:
         fail("two runs gave different outputs")
     if a != c:
