@@ -62,6 +62,9 @@
 #define ADC_MAX 0x3FF
 #define PULSE_THRESHOLD_ADC 10 /* 49 mV above the last minimum: drive current */
 #define VEL_PER_DEG_TICK (50 / PROTO_VEL_UNIT_DEG_S) /* 1 degree a tick */
+/* 0..100 from the samples above the level: x 100 / 29 as a multiply and a
+ * shift, since a division is a library call of hundreds of Tcy (F8). */
+#define CURRENT_SCALE ((100U * 256U + SAMPLES_PER_SERVO - 1) / SAMPLES_PER_SERVO)
 
 volatile short servoOffset[N_SERVOS];
 volatile word servoMinAdc[N_SERVOS];
@@ -203,8 +206,9 @@ static signed char median3(signed char a, signed char b, signed char c) {
 
 /* Non-linear: the median of the last three readings drops a one-period
  * outlier.  Linear: a first-order low pass taking half of each new median
- * (quarter-degree state, so it settles within 1/4 degree).  Off: the
- * reading itself, and the state follows it so switching on does not jump. */
+ * (quarter-degree state, so it settles within 1/4 degree; arithmetic
+ * shifts, not divisions).  Off: the reading itself, and the state follows
+ * it so switching on does not jump. */
 static signed char filter(byte i, signed char reading) {
     signed char m = median3(history[i][0], history[i][1], reading);
     history[i][0] = history[i][1];
@@ -213,8 +217,8 @@ static signed char filter(byte i, signed char reading) {
         smoothed[i] = (short)(reading * 4);
         return reading;
     }
-    smoothed[i] += (short)((m * 4 - smoothed[i]) / 2);
-    return (signed char)((smoothed[i] + (smoothed[i] >= 0 ? 2 : -2)) / 4);
+    smoothed[i] += (short)((short)(m * 4 - smoothed[i]) >> 1);
+    return (signed char)((short)(smoothed[i] + 2) >> 2);
 }
 
 static signed char clampVelocity(short v) {
@@ -229,8 +233,8 @@ static void finalizeServo(byte i) {
     word minimum = periodMin[i];
     short degrees = (short)(((dword)minimum * SERVO_ADC_SLOPE) >> 8) + servoOffset[i];
     signed char position = filter(i, limitPosition(degrees));
-    byte current = (byte)((word)pulseSamples[i] * 100 / SAMPLES_PER_SERVO);
-    currentAvg[i] = (byte)(((word)currentAvg[i] + current + 1) / 2);
+    byte current = (byte)(((word)pulseSamples[i] * CURRENT_SCALE) >> 8);
+    currentAvg[i] = (byte)(((word)currentAvg[i] + current + 1) >> 1);
     sensors.servo[i].position = position;
     sensors.servo[i].velocity = clampVelocity((short)(position - lastPosition[i]) * VEL_PER_DEG_TICK);
     sensors.servo[i].current = currentAvg[i];
