@@ -13,11 +13,15 @@ foreach(settle 10 20 40 200)
   slave_firmware(slave_settle${settle} DEFINES ADC_SETTLE_TCY=${settle})
   list(APPEND slave_settle_variants slave_settle${settle})
 endforeach()
+# The main loop given CONTROL_EXTRA_US of nops on top of its work (Slave.c).
+slave_firmware(slave_extra15000 DEFINES CONTROL_EXTRA_US=15000)
+slave_firmware(slave_extra20000 DEFINES CONTROL_EXTRA_US=20000)
 
-add_executable(test_slave test_pwm.cpp test_fall_zone.cpp test_sensing.cpp)
+add_executable(test_slave test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp)
 target_link_libraries(test_slave PRIVATE pic18boards GTest::gtest_main)
 target_include_directories(test_slave PRIVATE ${PROJECT_SOURCE_DIR}/firmware/common)
 target_compile_definitions(test_slave PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-add_dependencies(test_slave slave_nominal ${slave_step_variants} ${slave_settle_variants})
-gtest_add_tests(TARGET test_slave SOURCES test_pwm.cpp test_fall_zone.cpp test_sensing.cpp TEST_LIST slave_found)
+add_dependencies(test_slave slave_nominal ${slave_step_variants} ${slave_settle_variants}
+  slave_extra15000 slave_extra20000)
+gtest_add_tests(TARGET test_slave SOURCES test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp TEST_LIST slave_found)
 set_tests_properties(${slave_found} PROPERTIES LABELS "fil;timing")
