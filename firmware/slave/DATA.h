@@ -1,5 +1,5 @@
 /* DATA: centre of pressure from the foot force sensors and the leg's Jacobian.
- * Frames (docs/control.md, K4-K5): the foot's sensor frame as the manual
+ * Frames (docs/control.md, K5-K6): the foot's sensor frame as the manual
  * gives its positions, x towards the right sensors, y towards the front
  * ones; the leg's plane as plant/leg.h, x forward, y up, hip and knee
  * angles 0/0 hanging straight down, positive counter-clockwise, the knee's

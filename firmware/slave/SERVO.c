@@ -1,5 +1,5 @@
 /* SERVO: calibration and the controllers (manual, Modulo SERVO;
- * docs/control.md, K6-K11). */
+ * docs/control.md, K7-K14). */
 #include "SERVO.h"
 #include "DATA.h"
 #include "PIC2.h"
@@ -7,7 +7,8 @@
 #define CALIBRATION_SETTLE_MS 2000
 #define CALIBRATION_SAMPLES 25
 /* Periods with the new offsets before the filters start, so that the
- * median's history holds calibrated readings, not the uncalibrated ones. */
+ * median's history holds calibrated readings, not the uncalibrated ones
+ * (nor one spoilt by the ISR reading an offset half written). */
 #define FILTER_HISTORY_TICKS 3
 #define FORCE_ZERO 128
 /* PID commands and balance offsets are kept in 1/16 degree. */

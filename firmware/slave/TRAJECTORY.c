@@ -1,5 +1,5 @@
 /* TRAJECTORY: cubic position trajectories with zero velocity at both ends
- * (manual, Modulo TRAJECTORY; docs/control.md, K2). */
+ * (manual, Modulo TRAJECTORY; docs/control.md, K3-K4). */
 #include "TRAJECTORY.h"
 #include "SERVO.h"
 

@@ -1,7 +1,7 @@
 // The slave firmware's control half in the loop on the slave rig: the
 // master stand-in sends actuation packets, the simulated servos and leg
 // answer through the multiplexer and the ADC.  Tolerances: docs/control.md
-// (K12).  Times are simulated: the rig's cycles.
+// (K15).  Times are simulated: the rig's cycles.
 #include "recorder.h"
 #include "slave_rig.h"
 
@@ -25,7 +25,7 @@ constexpr double kCalibrationMs = 2000 + 30 * kTickMs;
 // A reported position against the shaft: the calibration takes the servo
 // to be at its pulse's angle while it rests anywhere in half its dead band
 // (0.72 degrees, HS-645MG), plus one ADC code (0.88 degrees) and the
-// report's whole degrees (0.5): 2 degrees (docs/control.md, K12).
+// report's whole degrees (0.5): 2 degrees (docs/control.md, K15).
 constexpr double kReadingTolerance = 2.0;
 
 struct Bench {
@@ -240,7 +240,7 @@ TEST(ControlLoop, BalanceVelocityIsLimited) {
 // checkCan and the ISRs that fall inside) stays under a quarter of the 20 ms
 // period with every controller busy (a trajectory running, the foot loaded
 // unevenly, PID on), and deadlineError stays clear.  Measured figures:
-// docs/control.md (K13).
+// docs/control.md (K16).
 TEST(ControlLoop, EveryControllersWorkFitsAQuarterOfThePeriod) {
     constexpr uint64_t kQuarterPeriod = 200'000 / 4;
     for (uint8_t control : {NO_CONTROL, LOCOMOTION_CONTROL, REACTION_CONTROL, BALANCE_CONTROL}) {
