@@ -17,11 +17,11 @@ endforeach()
 slave_firmware(slave_extra15000 DEFINES CONTROL_EXTRA_US=15000)
 slave_firmware(slave_extra20000 DEFINES CONTROL_EXTRA_US=20000)
 
-add_executable(test_slave test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp)
+add_executable(test_slave test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp test_can.cpp)
 target_link_libraries(test_slave PRIVATE pic18boards GTest::gtest_main)
 target_include_directories(test_slave PRIVATE ${PROJECT_SOURCE_DIR}/firmware/common)
 target_compile_definitions(test_slave PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_slave slave_nominal ${slave_step_variants} ${slave_settle_variants}
   slave_extra15000 slave_extra20000)
-gtest_add_tests(TARGET test_slave SOURCES test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp TEST_LIST slave_found)
+gtest_add_tests(TARGET test_slave SOURCES test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp test_can.cpp TEST_LIST slave_found)
 set_tests_properties(${slave_found} PROPERTIES LABELS "fil;timing")

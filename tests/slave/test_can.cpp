@@ -1,0 +1,44 @@
+// The slave's CAN side (manual Fig. 9): each actuation packet in RXB0/RXB1
+// answered with its sensor packet from the database, only this SCU's
+// packets taken, the sequence number echoed.
+#include "slave_support.h"
+
+#include <gtest/gtest.h>
+
+using namespace pic18;
+using namespace pic18::test;
+
+TEST(SlaveCan, AnswersOnlyItsOwnPacketsEachWithItsSensorPacket) {
+    SlaveRigConfig c = rig_config("slave_nominal");
+    c.scu_id = 5;
+    c.leg = true;
+    SlaveRig rig(c);
+    MasterStandin &master = rig.master();
+    master.actuate(0, 5, kOpenLoop, {0, 0, 0});                        // seq 0
+    master.actuate(0, 3, kOpenLoop, {10, 10, 10});                     // seq 1, another SCU
+    rig.run_for_ms(kCalibratedMs);
+    rig.set_foot_forces(rig.now(), {10, 0, 0, 0});
+    rig.run_for_ms(100);
+    master.set_param(rig.now(), 5, PARAM_KP, {16, 16, 16});            // seq 2
+    master.set_param(rig.now(), 4, PARAM_KP, {16, 16, 16});            // seq 3, another SCU
+    master.actuate(rig.now(), 5, kOpenLoop, {0, 0, 0});                // seq 4
+    rig.run_for_ms(5);
+
+    ASSERT_EQ(master.sensor0().size(), 2u);
+    ASSERT_EQ(master.sensor1().size(), 1u);
+    EXPECT_EQ(master.unexpected_frames(), 0);
+    const SensorPacket0 &first = master.sensor0()[0], &last = master.sensor0()[1];
+    EXPECT_EQ(first.scu, 5);
+    EXPECT_EQ(first.seq, 0);
+    EXPECT_FALSE(first.state & STATE_CALIBRATED);
+    EXPECT_EQ(last.seq, 4);
+    EXPECT_EQ(last.state & (STATE_PWM | STATE_FILTER | STATE_CALIBRATED | STATE_DEADLINE_ERROR | STATE_CAN_ERROR),
+              STATE_PWM | STATE_FILTER | STATE_CALIBRATED);
+    const SensorPacket1 &s1 = master.sensor1()[0];
+    EXPECT_EQ(s1.scu, 5);
+    EXPECT_EQ(s1.seq, 2);
+    // Calibrated unloaded: 128.  10 N on FL: 2.5 V, 8 bits 127, 7 bits 63, + 128.
+    EXPECT_NEAR(s1.special[0], 191, 1);
+    for (int k = 1; k < 4; ++k)
+        EXPECT_EQ(s1.special[static_cast<std::size_t>(k)], 128) << "sensor " << k;
+}
