@@ -4,6 +4,8 @@
 // servo only ADC_SETTLE_TCY before the conversion starts.
 #include "slave_support.h"
 
+#include "pic18/sfr_map.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,4 +86,53 @@ TEST(SlaveSensing, ShortSettlingReadsAWrongPosition) {
     RecordProperty("settle_10_20_40_200_worst_error_deg",
                    std::to_string(worst_error(s10)) + " " + std::to_string(worst_error(s20)) + " " +
                        std::to_string(worst_error(s40)) + " " + std::to_string(worst_error(s200)));
+}
+
+// The sensing window (F5): 87 conversions a period, the servo lines in
+// turn, each exactly 2000 Tcy after the previous one from 2.5 ms after the
+// rise to 19.7 ms; the force sensors' four just after the pulse phase; no
+// conversion inside the fall zone.
+TEST(SlaveSensing, ConversionsKeepOutOfThePulsePhase) {
+    SlaveRig rig(rig_config("slave_nominal"));
+    rig.master().actuate(0, 0, kOpenLoop, {-45, 30, 60});
+    rig.run_for_ms(200);
+    PwmRecorders rec(rig);
+    struct Go {
+        uint64_t cycle;
+        int input;
+    };
+    std::vector<Go> gos;
+    auto input = std::make_shared<int>(0);
+    Mcu &m = rig.mcu();
+    m.bus().set_tracer([&m, &gos, input](const SfrAccess &a) {
+        if (a.write && a.addr == sfr::LATC)
+            *input = (a.value & PIN_MUX_MASK) >> PIN_MUX_SHIFT;
+        else if (a.write && a.addr == sfr::ADCON0 && (a.value & 0x04))
+            gos.push_back({m.now(), *input});
+    });
+    rig.run_for_ms(60);
+    m.bus().set_tracer(nullptr);
+    auto p = pulses(rec[2]); // +60 degrees: the last fall of each period
+    ASSERT_GE(p.size(), 3u);
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+        uint64_t rise = p[k].rise, next = p[k + 1].rise;
+        std::vector<Go> servo, force;
+        for (const Go &g : gos)
+            if (g.cycle > rise && g.cycle < next)
+                (g.input < 3 ? servo : force).push_back(g);
+        ASSERT_EQ(servo.size(), 87u);
+        ASSERT_EQ(force.size(), 4u);
+        for (std::size_t j = 0; j < servo.size(); ++j) {
+            EXPECT_EQ(servo[j].input, static_cast<int>(j % 3));
+            if (j)
+                EXPECT_EQ(servo[j].cycle - servo[j - 1].cycle, 2000u) << "conversion " << j;
+        }
+        EXPECT_GE(servo.front().cycle - rise, 25000u);
+        EXPECT_EQ(servo.back().cycle - servo.front().cycle, 86u * 2000u);
+        EXPECT_GT(next - servo.back().cycle, 2000u) << "the last conversion ends before the rise";
+        for (int i = 0; i < 4; ++i)
+            EXPECT_EQ(force[static_cast<std::size_t>(i)].input, 3 + i);
+        EXPECT_GT(force.front().cycle, rise + 20040u);
+        EXPECT_LT(force.back().cycle + 2000, servo.front().cycle) << "servo 0 settles 200 us first";
+    }
 }
