@@ -1,28 +1,17 @@
-/* Test double of the slave's database and servoRequest (fake_database.h). */
+/* Test double of the slave's database (fake_database.h). */
 #include "fake_database.h"
 #include "DATA.h"
 #include "MyMATHS.h"
-#include "SERVO.h"
-#include "TRAJECTORY.h"
 
 volatile struct_sensors sensors;
 volatile struct_actuators actuators;
-static signed char requested[N_SERVOS];
-
-void servoRequest(byte i, signed char position)
-{
-    requested[i] = position;
-}
 
 void fake_reset(void)
 {
     static const struct_sensors noSensors;
     static const struct_actuators noActuators;
-    byte i;
     sensors = noSensors;
     actuators = noActuators;
-    for (i = 0; i < N_SERVOS; i++)
-        requested[i] = 0;
 }
 
 unsigned fake_abs(short x)
@@ -46,11 +35,25 @@ void fake_request(int servo, int position, int ticks, int control_type)
     actuators.servo[servo].position = (signed char)position;
     actuators.ticks[servo] = (byte)ticks;
     actuators.controlType = (byte)control_type;
+    actuators.received = true;
 }
 
-int fake_requested(int servo)
+void fake_set_measured(int servo, int position)
 {
-    return requested[servo];
+    sensors.servo[servo].position = (signed char)position;
+}
+
+void fake_set_gains(int servo, int kp, int ki, int kd, int pid_on)
+{
+    actuators.control[servo].kp = (byte)kp;
+    actuators.control[servo].ki = (byte)ki;
+    actuators.control[servo].kd = (byte)kd;
+    actuators.control[servo].type = pid_on ? true : false;
+}
+
+int fake_calibrated(void)
+{
+    return sensors.sysStatus.calibrated;
 }
 
 int fake_motion_fin(int servo)

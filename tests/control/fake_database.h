@@ -1,6 +1,6 @@
-/* Test double: the slave database (GLOBAL) and SERVO's servoRequest that
- * MyMATHS, DATA and TRAJECTORY use, reached from C++ through plain types
- * (the firmware's TYPES.h defines its own bool, which C++ cannot include). */
+/* Test double: the slave database (GLOBAL) that MyMATHS, DATA, TRAJECTORY
+ * and SERVO use, reached from C++ through plain types (the firmware's
+ * TYPES.h defines its own bool, which C++ cannot include). */
 #ifndef CONTROL_FAKE_DATABASE_H
 #define CONTROL_FAKE_DATABASE_H
 
@@ -20,11 +20,14 @@ unsigned fake_abs(short x);
 void fake_set_special(int sensor, int value);
 void fake_set_angles(int hip_deg, int knee_deg);
 /* The master's request for servo i: actuators.servo[i].position, ticks[i],
- * controlType. */
+ * controlType; actuators.received. */
 void fake_request(int servo, int position, int ticks, int control_type);
-/* The last position TRAJECTORY gave servoRequest for servo i. */
-int fake_requested(int servo);
+/* sensors.servo[i].position, the measured angle. */
+void fake_set_measured(int servo, int position);
+/* actuators.control[i]: gains in 1/16, PID on. */
+void fake_set_gains(int servo, int kp, int ki, int kd, int pid_on);
 int fake_motion_fin(int servo);
+int fake_calibrated(void);
 /* calcCoP and jacobianMatrix with int results; fake_cop returns calcCoP's flag. */
 int fake_cop(int *x, int *y);
 void fake_jacobian(int j[2][2]);

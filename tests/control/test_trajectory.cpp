@@ -2,6 +2,7 @@
 // ends, its midpoint, free trajectories, and a new request interrupting a
 // running trajectory from where it is.
 #include "fake_database.h"
+#include "fake_servo_request.h"
 
 #include <gtest/gtest.h>
 
