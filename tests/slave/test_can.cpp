@@ -42,3 +42,31 @@ TEST(SlaveCan, AnswersOnlyItsOwnPacketsEachWithItsSensorPacket) {
     for (int k = 1; k < 4; ++k)
         EXPECT_EQ(s1.special[static_cast<std::size_t>(k)], 128) << "sensor " << k;
 }
+
+// checkCan (F16): replies nobody acknowledges drive the slave's transmit
+// counter to error-passive; canError is set, reaches the master in the
+// next sensor packet 0 once the bus is back, and clears after that.
+TEST(SlaveCan, ErrorPassiveIsReportedOnceTheBusIsBack) {
+    SlaveRig rig(rig_config("slave_nominal"));
+    MasterStandin &master = rig.master();
+    master.actuate(0, 0, kOpenLoop, {0, 0, 0});
+    rig.run_for_ms(kCalibratedMs);
+    int sent = master.sent_frames();
+    master.actuate(rig.now(), 0, kOpenLoop, {0, 0, 0});
+    while (master.sent_frames() == sent)
+        rig.run_until(rig.now() + 10); // the request delivered, the reply not yet started
+    uint64_t from_ns = rig.mcu().can().to_ns(rig.now());
+    rig.bus().add_fault(can::parse_fault("noack:from=" + std::to_string(from_ns) + "ns:to=" +
+                                         std::to_string(from_ns + 10'000'000) + "ns"));
+    rig.run_for_ms(40);
+    EXPECT_GE(rig.mcu().can().counters().tec, 120) << "16 ACK errors, then one success";
+    const std::size_t replies = master.sensor0().size();
+    EXPECT_FALSE(master.sensor0().back().state & STATE_CAN_ERROR) << "queued before the errors";
+    master.actuate(rig.now(), 0, kOpenLoop, {0, 0, 0});
+    rig.run_for_ms(40);
+    master.actuate(rig.now(), 0, kOpenLoop, {0, 0, 0});
+    rig.run_for_ms(40);
+    ASSERT_EQ(master.sensor0().size(), replies + 2);
+    EXPECT_TRUE(master.sensor0()[replies].state & STATE_CAN_ERROR);
+    EXPECT_FALSE(master.sensor0()[replies + 1].state & STATE_CAN_ERROR);
+}
