@@ -1,5 +1,5 @@
 /* PIC2: software PWM, servo and force sensing, and the interrupt routines.
- * The arithmetic behind the constants is docs/slave-firmware.md (F1..F12).
+ * The arithmetic behind the constants is docs/slave-firmware.md (F1..F17).
  *
  * One PWM period (200 000 Tcy, 20 ms) from the rise:
  *   0            Timer1 overflow: all PWM outputs rise (one LATC write),
@@ -35,7 +35,7 @@
  * so that duty 90 (0 degrees) is a 1.500 ms pulse (F3). */
 #define ZONE_T2CON 0x16 /* T2OUTPS 1:3, TMR2ON, T2CKPS 1:16 */
 #define ZONE_PR2 204
-#define ZONE_TRIM_TCY 8
+#define ZONE_TRIM_TCY 10
 #define STEP_T2CON 0x04 /* 1:1, TMR2ON */
 
 #define T0CON_STOPPED 0x08 /* 16-bit, Fosc/4, no prescaler */
@@ -324,8 +324,8 @@ static void planFalls(byte latcHigh) {
     fallCount = FALL_ZONE_START;
 }
 
-/* At the rise: Timer2 to the fall zone's start, Timer0 to the sensing
- * window's first conversion (F5), this period's duties. */
+/* After the rise's LATC write: Timer2 to the fall zone's start, Timer0 to
+ * the sensing window's first conversion (F5), this period's fall events. */
 static void startPulse(void) {
     PR2 = ZONE_PR2;
     TMR2 = 0;
@@ -342,8 +342,9 @@ static void startPulse(void) {
 
 static void timer1Handler(void) {
     if (overflow == 0) {
-        LATC = latcIdle | pwmMask;
-        latcNext = latcIdle | pwmMask;
+        byte high = latcIdle | pwmMask;
+        LATC = high;
+        latcNext = high;
         startPulse();
     }
     TMR1 += TMR1_RELOAD;
