@@ -18,6 +18,7 @@
 #define TXREQ_BIT 0x08
 #define RXFUL_BIT 0x80
 #define DLC_MASK 0x0F
+#define MAX_DLC 8
 #define RXM_STANDARD 0x20 /* RXBnCON RXM = 01: valid standard frames only */
 
 static void requestMode(byte mode) {
@@ -67,11 +68,12 @@ void myCANInitialize(const CANConfig *config) {
 
 static bool sendFrom(volatile byte *con, const CANMessage *msg) {
     byte i;
+    byte n = msg->dlc > MAX_DLC ? MAX_DLC : msg->dlc;
     if (*con & TXREQ_BIT)
         return false;
     writeStdId(con + BUF_SIDH, msg->id);
-    con[BUF_DLC] = msg->dlc & DLC_MASK;
-    for (i = 0; i < msg->dlc; i++)
+    con[BUF_DLC] = n;
+    for (i = 0; i < n; i++)
         con[BUF_DATA + i] = msg->data[i];
     *con |= TXREQ_BIT;
     return true;
@@ -91,8 +93,8 @@ static bool receiveFrom(volatile byte *con, CANMessage *msg) {
         return false;
     msg->id = readStdId(con + BUF_SIDH);
     msg->dlc = con[BUF_DLC] & DLC_MASK;
-    if (msg->dlc > 8)
-        msg->dlc = 8;
+    if (msg->dlc > MAX_DLC)
+        msg->dlc = MAX_DLC;
     for (i = 0; i < msg->dlc; i++)
         msg->data[i] = con[BUF_DATA + i];
     *con &= (byte)~RXFUL_BIT;
