@@ -48,3 +48,32 @@ TEST(SlavePwm, PeriodAndWidthAreExactOnAllChannels) {
     EXPECT_EQ(rig.mcu().irq().lost(Irq::TMR2), 0u);
     EXPECT_EQ(rig.mcu().irq().lost(Irq::TMR1), 0u);
 }
+
+// Actuation packets every 1.3 ms: the low-priority CAN interrupt runs
+// inside fall zones and at rises too, and the high-priority PWM preempts it
+// without moving an edge.
+TEST(SlavePwm, CanTrafficDoesNotMoveTheEdges) {
+    SlaveRig rig(rig_config("slave_nominal"));
+    rig.master().actuate(0, 0, kOpenLoop, {-20, 45, 80});
+    rig.run_for_ms(kCalibratedMs);
+    rig.master().actuate(rig.now(), 0, kOpenLoop, {-20, 45, 80});
+    rig.run_for_ms(60);
+    PwmRecorders rec(rig);
+    uint64_t low_before = rig.mcu().irq().stats(Vector::Low).count;
+    for (int k = 0; k < 150; ++k) {
+        rig.master().actuate(rig.now(), 0, kOpenLoop, {-20, 45, 80});
+        rig.run_for_ms(1.3);
+    }
+    EXPECT_GE(rig.mcu().irq().stats(Vector::Low).count - low_before, 150u);
+    const std::array<int, 3> deg{-20, 45, 80};
+    for (int i = 0; i < 3; ++i) {
+        auto p = pulses(rec[i]);
+        ASSERT_GE(p.size(), 9u);
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            EXPECT_EQ(p[k].width(), expected_width(deg[static_cast<std::size_t>(i)])) << "channel " << i;
+            if (k)
+                EXPECT_EQ(p[k].rise - p[k - 1].rise, kPeriodTcy) << "channel " << i;
+        }
+    }
+    EXPECT_EQ(rig.master().sensor0().size(), 152u);
+}
