@@ -77,3 +77,26 @@ TEST(SlavePwm, CanTrafficDoesNotMoveTheEdges) {
     }
     EXPECT_EQ(rig.master().sensor0().size(), 152u);
 }
+
+// Determinism: the spin loops of waitTick and wait skipped or stepped
+// through give the same edges to the cycle, PWM and busy pin alike.
+TEST(SlavePwm, SpinFastForwardChangesNoEdge) {
+    auto record = [](bool spin_ff) {
+        SlaveRigConfig c = rig_config("slave_nominal");
+        c.spin_fast_forward = spin_ff;
+        SlaveRig rig(c);
+        PwmRecorders rec(rig);
+        EdgeRecorder busy(rig.mcu().pin("RB" + std::to_string(PIN_BUSY_BIT)), "busy");
+        rig.master().actuate(0, 0, kOpenLoop, {-20, 45, 80});
+        rig.run_for_ms(kCalibratedMs + 100);
+        std::vector<uint64_t> edges;
+        const std::array<const EdgeRecorder *, 4> all{&rec[0], &rec[1], &rec[2], &busy};
+        for (const EdgeRecorder *r : all)
+            for (const Edge &e : r->edges())
+                edges.push_back(e.cycle * 2 + (e.level ? 1 : 0));
+        return edges;
+    };
+    std::vector<uint64_t> skipped = record(true), stepped = record(false);
+    EXPECT_GT(skipped.size(), 800u);
+    EXPECT_EQ(skipped, stepped);
+}
