@@ -71,8 +71,9 @@ TEST(SlavePwm, CanTrafficDoesNotMoveTheEdges) {
         ASSERT_GE(p.size(), 9u);
         for (std::size_t k = 0; k < p.size(); ++k) {
             EXPECT_EQ(p[k].width(), expected_width(deg[static_cast<std::size_t>(i)])) << "channel " << i;
-            if (k)
+            if (k) {
                 EXPECT_EQ(p[k].rise - p[k - 1].rise, kPeriodTcy) << "channel " << i;
+            }
         }
     }
     EXPECT_EQ(rig.master().sensor0().size(), 152u);

@@ -124,8 +124,9 @@ TEST(SlaveSensing, ConversionsKeepOutOfThePulsePhase) {
         ASSERT_EQ(force.size(), 4u);
         for (std::size_t j = 0; j < servo.size(); ++j) {
             EXPECT_EQ(servo[j].input, static_cast<int>(j % 3));
-            if (j)
+            if (j) {
                 EXPECT_EQ(servo[j].cycle - servo[j - 1].cycle, 2000u) << "conversion " << j;
+            }
         }
         EXPECT_GE(servo.front().cycle - rise, 25000u);
         EXPECT_EQ(servo.back().cycle - servo.front().cycle, 86u * 2000u);
