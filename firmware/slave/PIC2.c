@@ -49,6 +49,12 @@
 #define TMR0_INHIBIT_TCY 2
 #define TMR0_RELOAD ((word)(65536UL - SENSE_PERIOD_TCY + TMR0_RW_TCY + TMR0_INHIBIT_TCY))
 #define TMR0_START ((word)(65536UL - SENSE_START_TCY))
+/* The pulse phase must end before the window: zone start, 182 steps, then
+ * finalizeServoMeasures and the force sensors (~2 800 Tcy measured). */
+#define PULSE_END_TCY 3000UL
+#if 48UL * (ZONE_PR2 + 1) + 182UL * PWM_STEP_TCY + PULSE_END_TCY > SENSE_START_TCY
+#error "PWM_STEP_TCY too long: the pulse phase would run into the sensing window"
+#endif
 
 /* ADCON1: right-justified, TAD 64 Tosc (ADCS2 with ADCON0's ADCS 10),
  * PCFG 1110 (AN0 analog, RA1..RA3 digital for the address jumpers). */
