@@ -66,7 +66,9 @@
 
 /* ---- measurement (F7, F8) ---- */
 #define ADC_MAX 0x3FF
-#define PULSE_THRESHOLD_ADC 10 /* 49 mV above the last minimum: drive current */
+/* 49 mV (8.8 degrees) above the last minimum: more than a servo moves in a
+ * period, so a sample that high is the drive current's bump (F8). */
+#define PULSE_THRESHOLD_ADC 10
 #define VEL_PER_DEG_TICK (50 / PROTO_VEL_UNIT_DEG_S) /* 1 degree a tick */
 /* 0..100 from the samples above the level: x 100 / 29 as a multiply and a
  * shift, since a division is a library call of hundreds of Tcy (F8). */

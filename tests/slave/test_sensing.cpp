@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace pic18;
@@ -136,4 +137,32 @@ TEST(SlaveSensing, ConversionsKeepOutOfThePulsePhase) {
         EXPECT_GT(force.front().cycle, rise + 20040u);
         EXPECT_LT(force.back().cycle + 2000, servo.front().cycle) << "servo 0 settles 200 us first";
     }
+}
+
+// The current (F8): samples above the last minimum by the threshold count
+// the drive's bump on the line.  A servo starting a move is driven the whole
+// period (the plant's bump is largest at the start of a drive, decisions
+// V5); one holding still is not driven at all.
+TEST(SlaveSensing, CurrentShowsWhenAMoveStartsAndNotWhileHolding) {
+    SlaveRig rig(rig_config("slave_nominal"));
+    rig.master().actuate(0, 0, kOpenLoop, {0, 0, 0});
+    rig.run_for_ms(kCalibratedMs);
+    rig.master().actuate(rig.now(), 0, kOpenLoop, {0, 0, 0});
+    rig.run_for_ms(60);
+    auto holding = rig.master().last_sensor0(0);
+    ASSERT_TRUE(holding.has_value());
+    for (int i = 0; i < 3; ++i)
+        EXPECT_LE(holding->current[static_cast<std::size_t>(i)], 5) << "servo " << i << " holding";
+    std::array<int, 3> peak{0, 0, 0};
+    for (int k = 0; k < 8; ++k) {
+        rig.master().actuate(rig.now(), 0, kOpenLoop, {-60, 60, 0});
+        rig.run_for_ms(21);
+        auto s = rig.master().last_sensor0(0);
+        ASSERT_TRUE(s.has_value());
+        for (std::size_t i = 0; i < 3; ++i)
+            peak[i] = std::max(peak[i], s->current[i]);
+    }
+    EXPECT_GE(peak[0], 40);
+    EXPECT_GE(peak[1], 40);
+    EXPECT_LE(peak[2], 5) << "servo 2 keeps holding";
 }
