@@ -102,15 +102,43 @@ void Adc::settle(uint64_t to, const AnalogNet::Drive &drive) {
 // A function input is held over steps of tau/8 (at least one Tcy) at its
 // value in the middle of each step.  Only the last 40 tau matter: whatever
 // happened before has decayed below e^-40.
+// CHOLD behind tau follows a ramp input a + b t exactly:
+// v(T) = a + b (T - tau) + (v0 - a + b tau) e^(-T/tau).
+static double follow_ramp(double v0, double a, double b, double cycles, double tau) {
+    return a + b * (cycles - tau) + (v0 - a + b * tau) * std::exp(-cycles / tau);
+}
+
+// Whether the input lies within kRampTolerance of the chord from c to c + n
+// at the quarter points (the midpoint alone misses an S-bend).
+static bool straight(const AnalogNet::Drive &drive, uint64_t c, uint64_t n, double v_from, double v_end) {
+    for (uint64_t k = 1; k < 4; ++k) {
+        uint64_t x = k * n / 4;
+        double chord = v_from + (v_end - v_from) * static_cast<double>(x) / static_cast<double>(n);
+        if (std::abs(drive.at(c + x) - chord) > Adc::kRampTolerance)
+            return false;
+    }
+    return true;
+}
+
+// A function-of-time input is taken as piecewise linear: pieces of at most
+// 4 tau, halved until straight (down to 1 Tcy), each followed exactly as a
+// ramp; history older than 40 tau has decayed below e^-40 (decisions A6).
 void Adc::settle_continuous(uint64_t from, uint64_t to, const AnalogNet::Drive &drive, double tau) {
     uint64_t memory = static_cast<uint64_t>(40 * tau) + 1;
     if (to - from > memory)
         from = to - memory;
-    uint64_t step = std::max<uint64_t>(1, static_cast<uint64_t>(tau / 8));
-    for (uint64_t c = from; c < to; c += step) {
-        uint64_t n = std::min(step, to - c);
-        double vin = drive.at(c + n / 2);
-        v_hold_ = vin + (v_hold_ - vin) * std::exp(-static_cast<double>(n) / tau);
+    uint64_t piece = std::max<uint64_t>(1, static_cast<uint64_t>(4 * tau));
+    double v_from = drive.at(from);
+    for (uint64_t c = from; c < to;) {
+        uint64_t n = std::min(piece, to - c);
+        double v_end = drive.at(c + n);
+        while (n > 1 && !straight(drive, c, n, v_from, v_end)) {
+            n /= 2;
+            v_end = drive.at(c + n);
+        }
+        v_hold_ = follow_ramp(v_hold_, v_from, (v_end - v_from) / static_cast<double>(n), static_cast<double>(n), tau);
+        c += n;
+        v_from = v_end;
     }
 }
 

@@ -32,6 +32,8 @@ public:
     static constexpr double kCHold = 120e-12;         // fact sheet 5.2
     static constexpr double kRic = 1e3;
     static constexpr double kRss = 7e3;               // at VDD = 5 V
+    // A function-of-time input is taken as linear where it is this close (V).
+    static constexpr double kRampTolerance = 1e-6;
 
     Adc(Core &core, SfrBus &bus, InterruptController &irq, Port &porta, uint64_t tcy_ps);
 

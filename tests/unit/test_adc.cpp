@@ -228,3 +228,23 @@ TEST(Adc, ContinuousInputIsFollowedWithTheRcLag) {
     EXPECT_NEAR(m.adc().hold_voltage(), slope * (30000 - tau_cycles), slope * 1.0);
     EXPECT_NEAR(convert_at(m, 40000), std::floor(slope * (40000 - tau_cycles) / 5 * 1024), 1.0);
 }
+
+// A curved input (a sine of 20 us period, 17 RC time constants) against a
+// fine integration of the RC: the pieces halve until straight, so the only
+// error left is the wave's sampling at whole cycles (0.2 mV here).
+TEST(Adc, CurvedInputIsFollowedLikeAFineIntegration) {
+    Mcu m(bare_config());
+    const double rs = 2000;
+    const double period = 200; // Tcy
+    auto wave = [=](double c) { return 2.5 + 2.0 * std::sin(2 * M_PI * c / period); };
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    m.an(0).drive(0, [=](uint64_t c) { return wave(static_cast<double>(c)); }, rs);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    const uint64_t end = 1037;
+    m.run_until(end);
+    double tau = Adc::kCHold * (Adc::kRic + Adc::kRss + rs) / 100e-9;
+    double v = 0, dt = 1e-3;
+    for (double c = 10; c < static_cast<double>(end); c += dt)
+        v += (wave(c + dt / 2) - v) * dt / tau;
+    EXPECT_NEAR(m.adc().hold_voltage(), v, 5e-4);
+}
