@@ -81,7 +81,8 @@ bool InterruptController::flag(Irq source) const {
 void InterruptController::raise(Irq source) {
     const Source &s = kSources[static_cast<std::size_t>(source)];
     ++raised_[static_cast<std::size_t>(source)];
-    if (bus_.bit(s.flag_reg, s.flag_bit))
+    // A disabled source's flag is a status the firmware may ignore (decisions T4).
+    if (bus_.bit(s.flag_reg, s.flag_bit) && bus_.bit(s.enable_reg, s.enable_bit))
         ++lost_[static_cast<std::size_t>(source)];
     bus_.set_bit(s.flag_reg, s.flag_bit, true);
     evaluate();

@@ -2,7 +2,8 @@
 // RCON.IPEN.  Compatibility mode (IPEN=0): one vector, GIE and PEIE.
 // Priority mode (IPEN=1): GIEH/GIEL, IPR bits choose the vector, a high ISR
 // preempts a low one and not the reverse.  Peripherals raise their flag
-// through raise(); a flag raised while still set is a lost interrupt.
+// through raise(); a flag raised while still set, its interrupt enabled,
+// is a lost interrupt.
 #pragma once
 
 #include "core.h"

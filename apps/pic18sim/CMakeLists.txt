@@ -1,4 +1,10 @@
-add_executable(pic18sim main.cpp options.cpp summary.cpp)
-target_link_libraries(pic18sim PRIVATE pic18periph)
+# The summary is shared with scope.
+add_library(pic18summary STATIC summary.cpp)
+target_include_directories(pic18summary PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pic18summary PUBLIC pic18periph)
+target_compile_options(pic18summary PRIVATE -Wall -Wextra)
+
+add_executable(pic18sim main.cpp options.cpp)
+target_link_libraries(pic18sim PRIVATE pic18summary)
 target_compile_options(pic18sim PRIVATE -Wall -Wextra)
 set_target_properties(pic18sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -149,7 +149,9 @@ std::string json_far_end(const std::optional<FarEndFigures> &f) {
            ",\"dropped\":" + std::to_string(f->dropped) + "}";
 }
 
-void text_mcu(std::ostream &out, Mcu &m, const RunFigures &run) {
+} // namespace
+
+void print_mcu_summary(std::ostream &out, Mcu &m, uint64_t cycles) {
     out << m.name() << "  firmware " << m.firmware()->image().path() << " (cost profile "
         << m.firmware()->info().profile << ")\n";
     text_isrs(out, m);
@@ -158,15 +160,13 @@ void text_mcu(std::ostream &out, Mcu &m, const RunFigures &run) {
     text_adc(out, m);
     text_can(out, m);
     out << "  spin fast-forward skipped " << m.spin_skipped_cycles() << " cycles ("
-        << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(run.cycles))
+        << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(cycles))
         << "% of the run)\n";
     if (m.main_returned())
         out << "  main() returned at cycle " << m.main_returned_at() << "; the MCU idled from there\n";
     for (const auto &[addr, n] : m.bus().unimplemented_accesses())
         out << "  warning: " << n << " access(es) to SFR " << hex3(addr) << ", which no model implements\n";
 }
-
-} // namespace
 
 void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
     auto &mcus = sys.mcus();
@@ -186,7 +186,7 @@ void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
     if (run.can)
         text_bus(out, sys, *run.can);
     for (auto &m : mcus)
-        text_mcu(out, *m, run);
+        print_mcu_summary(out, *m, run.cycles);
 }
 
 void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {

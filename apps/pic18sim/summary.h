@@ -34,6 +34,9 @@ struct RunFigures {
 };
 
 void print_text_summary(std::ostream &out, System &sys, const RunFigures &run);
+// One MCU's part of the text summary: ISRs, lost interrupts, peripherals,
+// fast-forward share of `cycles`, warnings.
+void print_mcu_summary(std::ostream &out, Mcu &m, uint64_t cycles);
 void print_json_summary(std::ostream &out, System &sys, const RunFigures &run);
 
 } // namespace pic18

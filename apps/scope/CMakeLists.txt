@@ -7,7 +7,7 @@ target_link_libraries(scopelib PUBLIC pic18boards)
 target_compile_options(scopelib PRIVATE -Wall -Wextra)
 
 add_executable(scope main.cpp)
-target_link_libraries(scope PRIVATE scopelib)
+target_link_libraries(scope PRIVATE scopelib pic18summary)
 target_compile_options(scope PRIVATE -Wall -Wextra)
 # The slave firmware of this build tree (target `slave`, firmware/slave).
 target_compile_definitions(scope PRIVATE SCOPE_SLAVE_FIRMWARE="${PROJECT_BINARY_DIR}/firmware/slave.so")

@@ -4,6 +4,8 @@
 #include "options.h"
 #include "plot.h"
 #include "pwm_stats.h"
+#include "protocol.h"
+#include "summary.h"
 
 #include <chrono>
 #include <cmath>
@@ -44,15 +46,35 @@ void print_table(const Bench &b, double us_per_cycle) {
     }
 }
 
+// The state byte of sensor packet 0 in words (protocol.h).
+std::string state_words(uint8_t state) {
+    std::string w;
+    auto add = [&](bool on, const std::string &what) {
+        if (on)
+            w += (w.empty() ? "" : ", ") + what;
+    };
+    add(state & STATE_PWM, "PWM on");
+    add(state & STATE_FILTER, "filter on");
+    add(state & STATE_CALIBRATED, "calibrated");
+    for (int i = 0; i < 3; ++i)
+        add(state & STATE_MOTION_FIN(i), "servo" + std::to_string(i) + " motion finished");
+    add(state & STATE_DEADLINE_ERROR, "DEADLINE ERROR");
+    add(state & STATE_CAN_ERROR, "CAN ERROR");
+    return w.empty() ? "nothing set" : w;
+}
+
 void print_master(Bench &b, int scu) {
     pic18::MasterStandin &m = b.rig().master();
     std::printf("master stand-in: sent %d actuation packets; received %zu sensor packets 0, %zu sensor packets 1, %d "
                 "other frames\n",
                 m.sent_frames(), m.sensor0().size(), m.sensor1().size(), m.unexpected_frames());
-    if (auto s = m.last_sensor0(scu))
-        std::printf("last sensor packet 0: state 0x%02X, positions %d %d %d deg, currents %d %d %d\n", s->state,
-                    s->position_deg[0], s->position_deg[1], s->position_deg[2], s->current[0], s->current[1],
-                    s->current[2]);
+    if (auto s = m.last_sensor0(scu)) {
+        std::printf("last sensor packet 0: positions %d %d %d deg, currents %d %d %d\n", s->position_deg[0],
+                    s->position_deg[1], s->position_deg[2], s->current[0], s->current[1], s->current[2]);
+        std::printf("  state 0x%02X: %s\n", s->state, state_words(s->state).c_str());
+    }
+    for (int i = 0; i < 3; ++i)
+        std::printf("servo%d true angle %.2f deg\n", i, b.rig().servo(i).angle_deg(b.rig().now()));
 }
 
 std::string title(const ScopeOptions &o, double seconds) {
@@ -89,6 +111,9 @@ int run(const ScopeOptions &o) {
     print_table(b, static_cast<double>(tcy_ps) * 1e-6);
     if (b.commanding())
         print_master(b, o.scu);
+    std::fflush(stdout);
+    pic18::print_mcu_summary(std::cout, b.rig().mcu(), end);
+    std::cout.flush();
     write_outputs(b, o, vcd.get(), png.get(), end);
     std::printf("wall time %.3f s, real-time factor %.2f\n", wall_s, o.seconds / wall_s);
     return 0;

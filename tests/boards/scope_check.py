@@ -118,7 +118,9 @@ def vcd_declares(scope, fw):
 def outputs(scope, args, tmp, tag, extra):
     vcd, png = os.path.join(tmp, tag + ".vcd"), os.path.join(tmp, tag + ".png")
     out = run([scope, *args, "--vcd", vcd, "--png", png, *extra])
-    out = "\n".join(l for l in out.splitlines() if not l.startswith("wall time"))
+    # Wall time and the share fast-forward skipped are the only lines that may differ.
+    out = "\n".join(l for l in out.splitlines()
+                    if not l.startswith("wall time") and "spin fast-forward skipped" not in l)
     return open(vcd, "rb").read(), open(png, "rb").read(), out
 
 

@@ -117,9 +117,17 @@ TEST_F(Priority, LowWaitsForHigh) {
 }
 
 TEST_F(Fixture, FlagSetAgainWhilePendingIsLost) {
+    m.bus().write(sfr::INTCON, 0x20); // TMR0IE, GIE off: pending, not taken
     m.irq().raise(Irq::TMR0);
     m.irq().raise(Irq::TMR0);
     EXPECT_EQ(m.irq().lost(Irq::TMR0), 1u);
+    EXPECT_EQ(m.irq().raised(Irq::TMR0), 2u);
+}
+
+TEST_F(Fixture, DisabledSourcesFlagIsNotLost) {
+    m.irq().raise(Irq::TMR0);
+    m.irq().raise(Irq::TMR0);
+    EXPECT_EQ(m.irq().lost(Irq::TMR0), 0u) << "TMR0IE is clear: the flag is only a status";
     EXPECT_EQ(m.irq().raised(Irq::TMR0), 2u);
 }
 
