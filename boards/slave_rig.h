@@ -1,16 +1,13 @@
-// A slave control unit on the bench: one PIC18F258 running the slave
-// firmware, its 74HC4051 multiplexer, three RC servos (the first two the
-// hip and knee of a leg with four foot force sensors), the SCU address
-// jumpers, and a CAN bus with a MasterStandin on it.  The wiring is
-// firmware/common/slave_pins.h.  The rig advances in steps of the leg's
-// load step (1 ms) so the plant's gravity loads are set before the edges
-// that use them.
+// Slave control units on the bench: 1..8 SlaveUnits (each a PIC18F258
+// running its own instance of the slave firmware, with its multiplexer,
+// servos, leg and jumpers) on one System and one CAN bus with a
+// MasterStandin on it.  The rig advances in steps of the leg's load step
+// (1 ms) so every unit's gravity loads are set before the edges that use
+// them.
 #pragma once
 
-#include "analog_mux.h"
-#include "leg.h"
 #include "master_standin.h"
-#include "servo.h"
+#include "slave_unit.h"
 #include "system.h"
 
 #include <array>
@@ -22,7 +19,8 @@ namespace pic18 {
 
 struct SlaveRigConfig {
     std::string firmware; // path of the slave firmware (.so from pic18_add_firmware)
-    int scu_id = 0;       // 0..7, on the address jumpers RA1..RA3
+    int scu_id = 0;       // 0..7, on the address jumpers RA1..RA3 (of the first unit)
+    int units = 1;        // 1..8 on one bus; unit i has SCU id scu_id + i
     double fosc_hz = 40e6;
     bool spin_fast_forward = true;
     // Presets from plant/servos.conf (SERVO_PRESETS_FILE): hip, knee, third.
@@ -36,43 +34,43 @@ struct SlaveRigConfig {
 
 class SlaveRig {
 public:
-    static constexpr int kGroundedChannel = 7; // Y7, tied to 0 V
+    static constexpr int kGroundedChannel = SlaveUnit::kGroundedChannel;
+    static constexpr int kMaxUnits = 8;
 
-    // Throws std::invalid_argument for a bad configuration (SCU id, preset),
+    // Throws std::invalid_argument for a bad configuration (SCU id, units, preset),
     // FirmwareError for an unusable firmware file, std::runtime_error for an
     // unreadable presets file; each a one-line reason.
     explicit SlaveRig(SlaveRigConfig config);
     ~SlaveRig();
 
     System &system() { return system_; }
-    Mcu &mcu() { return *mcu_; }
-    Servo &servo(int i) { return *servos_.at(static_cast<std::size_t>(i)); }
-    Leg *leg() { return leg_.get(); }
-    AnalogMux &mux() { return *mux_; }
+    int units() const { return static_cast<int>(units_.size()); }
+    // Unit i (0..units()-1) has SCU id config().scu_id + i.
+    SlaveUnit &unit(int i) { return *units_.at(static_cast<std::size_t>(i)); }
+    // The first unit's parts: the whole board of a one-unit rig.
+    Mcu &mcu() { return unit(0).mcu(); }
+    Servo &servo(int i) { return unit(0).servo(i); }
+    Leg *leg() { return unit(0).leg(); }
+    AnalogMux &mux() { return unit(0).mux(); }
     MasterStandin &master() { return *master_; }
     can::Bus &bus() { return *system_.can_bus(); }
     const SlaveRigConfig &config() const { return config_; }
     uint64_t now() const { return system_.now(); }
     uint64_t cycles_per_ms() const;
 
-    // Foot sensor forces (N: FL, FR, RL, RR) from `cycle` on.
-    void set_foot_forces(uint64_t cycle, const std::array<double, 4> &newtons);
+    // Foot sensor forces (N: FL, FR, RL, RR) of unit `unit` from `cycle` on.
+    void set_foot_forces(uint64_t cycle, const std::array<double, 4> &newtons, int unit = 0);
 
     // Runs firmware, bus and plant to `cycle`; SimError if the firmware faults.
     void run_until(uint64_t cycle);
     void run_for_ms(double ms);
 
 private:
-    void wire_mux();
-    void wire_feet();
-    void set_jumpers();
+    SlaveUnitSpec unit_spec(int scu_id) const;
 
     SlaveRigConfig config_;
     System system_;
-    Mcu *mcu_ = nullptr;
-    std::unique_ptr<AnalogMux> mux_;
-    std::vector<std::unique_ptr<Servo>> servos_;
-    std::unique_ptr<Leg> leg_;
+    std::vector<std::unique_ptr<SlaveUnit>> units_;
     std::unique_ptr<MasterStandin> master_;
 };
 

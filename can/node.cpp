@@ -68,8 +68,18 @@ void Node::retime(uint64_t bit_ns, uint64_t sample_ns, uint64_t sjw_ns, uint64_t
     }
 }
 
+// A request for a time still to come, made while an earlier one is pending,
+// is kept as later_: asked at wake_at_, the controller may have nothing due
+// (its next frame is for later), and must then be asked again at that time.
 void Node::request(uint64_t t) {
-    wake_at_ = wants_ ? std::min(wake_at_, t) : t;
+    if (wants_ && t > wake_at_) {
+        if (t > sample_time())
+            later_ = std::min(later_, t);
+        return;
+    }
+    if (wants_ && wake_at_ > sample_time())
+        later_ = std::min(later_, wake_at_);
+    wake_at_ = t;
     wants_ = true;
 }
 
@@ -125,8 +135,13 @@ void Node::try_start(NodeHost &host) {
     if (!wants_at(sample_time()))
         return;
     std::optional<Frame> f = host.offer(id_, sample_time(), tx_babble_);
+    if (later_ <= sample_time())
+        later_ = kForever; // this ask answers it
     if (!f) {
-        wants_ = false;
+        // Nothing due now; a frame announced for later keeps the node waking.
+        wants_ = later_ != kForever;
+        wake_at_ = wants_ ? later_ : wake_at_;
+        later_ = kForever;
         return;
     }
     tx_frame_ = *f;

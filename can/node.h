@@ -7,6 +7,7 @@
 #include "confinement.h"
 #include "controller.h"
 #include "decoder.h"
+#include "faults.h"
 
 #include <optional>
 #include <vector>
@@ -130,6 +131,9 @@ private:
 
     bool wants_ = false;
     uint64_t wake_at_ = 0;
+    // The earliest request later than wake_at_: a controller whose next
+    // frame is not due when asked at wake_at_ is asked again then.
+    uint64_t later_ = kForever;
 
     // the frame in progress
     Decoder dec_;

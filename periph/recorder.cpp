@@ -85,13 +85,49 @@ std::vector<Change> changes(const std::vector<const EdgeRecorder *> &recorders,
 
 void write_vcd(std::ostream &out, uint64_t tcy_ps, const std::vector<const EdgeRecorder *> &recorders,
                const std::vector<const AnalogRecorder *> &analog, uint64_t end_cycle) {
-    VcdWriter vcd(out, tcy_ps);
+    write_vcd(out, tcy_ps, recorders, analog, 0, end_cycle);
+}
+
+namespace {
+
+// The levels in force just before `cycle`: what the window's $dumpvars shows.
+bool level_before(const EdgeRecorder &r, uint64_t cycle) {
+    bool level = r.initial();
+    for (const Edge &e : r.edges()) {
+        if (e.cycle >= cycle)
+            break;
+        level = e.level;
+    }
+    return level;
+}
+
+double volts_before(const AnalogRecorder &r, uint64_t cycle) {
+    double volts = r.samples().front().volts;
+    for (const AnalogSample &s : r.samples()) {
+        if (s.cycle >= cycle)
+            break;
+        volts = s.volts;
+    }
+    return volts;
+}
+
+} // namespace
+
+void write_vcd(std::ostream &out, uint64_t tcy_ps, const std::vector<const EdgeRecorder *> &recorders,
+               const std::vector<const AnalogRecorder *> &analog, uint64_t begin_cycle, uint64_t end_cycle) {
+    if (begin_cycle >= end_cycle)
+        throw std::invalid_argument("write_vcd: the window's begin must be before its end");
+    VcdWriter vcd(out, tcy_ps, begin_cycle);
     std::vector<int> wires, reals;
     for (const EdgeRecorder *r : recorders)
-        wires.push_back(vcd.add_wire(r->label(), r->initial() ? 1 : 0));
+        wires.push_back(vcd.add_wire(r->label(), level_before(*r, begin_cycle) ? 1 : 0));
     for (const AnalogRecorder *a : analog)
-        reals.push_back(vcd.add_real(a->label(), a->samples().front().volts));
+        reals.push_back(vcd.add_real(a->label(), volts_before(*a, begin_cycle)));
     for (const Change &c : changes(recorders, analog)) {
+        if (c.cycle < begin_cycle)
+            continue;
+        if (c.cycle > end_cycle)
+            break;
         if (c.analog)
             vcd.change_real(c.cycle, reals[c.recorder], analog[c.recorder]->samples()[c.index].volts);
         else

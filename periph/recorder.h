@@ -69,5 +69,9 @@ void write_vcd(std::ostream &out, uint64_t tcy_ps, const std::vector<const EdgeR
 // The same with analog recorders as `real` variables after the wires.
 void write_vcd(std::ostream &out, uint64_t tcy_ps, const std::vector<const EdgeRecorder *> &recorders,
                const std::vector<const AnalogRecorder *> &analog, uint64_t end_cycle);
+// Only the window [begin_cycle, end_cycle]: the file starts at begin_cycle
+// with the values in force just before it (times stay the run's cycles).
+void write_vcd(std::ostream &out, uint64_t tcy_ps, const std::vector<const EdgeRecorder *> &recorders,
+               const std::vector<const AnalogRecorder *> &analog, uint64_t begin_cycle, uint64_t end_cycle);
 
 } // namespace pic18

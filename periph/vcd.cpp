@@ -71,8 +71,8 @@ std::string real_text(double value)
 
 }  // namespace
 
-VcdWriter::VcdWriter(std::ostream& out, uint64_t timescale_ps)
-    : out_(out), timescale_(timescale_text(timescale_ps))
+VcdWriter::VcdWriter(std::ostream& out, uint64_t timescale_ps, uint64_t start_time)
+    : out_(out), timescale_(timescale_text(timescale_ps)), time_(start_time), last_stamp_(start_time)
 {
 }
 
@@ -190,7 +190,7 @@ void VcdWriter::write_header()
          << "$scope module pic18sim $end\n";
     for (const Var& v : vars_)
         out_ << "$var " << (v.real ? "real 64 " : "wire 1 ") << v.id << ' ' << v.name << " $end\n";
-    out_ << "$upscope $end\n$enddefinitions $end\n#0\n$dumpvars\n";
+    out_ << "$upscope $end\n$enddefinitions $end\n#" << last_stamp_ << "\n$dumpvars\n";
     for (Var& v : vars_)
         write_value(v);
     out_ << "$end\n";

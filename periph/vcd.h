@@ -4,7 +4,7 @@
 // File layout, fixed so that the same calls give a byte-identical file:
 //   $version pic18sim $end / $timescale <1|10|100> <s|ms|us|ns|ps> $end (no $date: it would
 //   break determinism) / one "$scope module pic18sim" holding every variable /
-//   $enddefinitions / "#0 $dumpvars <value of each variable at time 0> $end" / then one
+//   $enddefinitions / "#start $dumpvars <value of each variable at start> $end" / then one
 //   "#<time>" line per time at which some value changed, followed by those changes.
 //
 // Rules:
@@ -19,7 +19,8 @@
 //   wire, or a wire value other than 0, 1, X: invalid_argument.
 // * Several changes of one variable at one time: the last one wins, and nothing is written if
 //   it equals the value before that time. A change to the current value writes nothing.
-//   Changes at time 0 set the value that $dumpvars shows.
+//   Changes at the start time (0 unless given) set the value that $dumpvars shows; times
+//   before it are a logic_error, so a file can show a window of a longer run.
 // * finish(end) writes "#end" so that viewers show the run up to its end (sigrok draws a value
 //   only up to the next timestamp). The destructor finishes at the last change's time if
 //   finish() was not called.
@@ -44,7 +45,7 @@ public:
 
     // timescale_ps: 1, 10 or 100 times ps, ns, us, ms or s (100000 = "100 ns", one Tcy at
     // 40 MHz); any other value is invalid_argument.
-    VcdWriter(std::ostream& out, uint64_t timescale_ps);
+    VcdWriter(std::ostream& out, uint64_t timescale_ps, uint64_t start_time = 0);
     ~VcdWriter();
     VcdWriter(const VcdWriter&) = delete;
     VcdWriter& operator=(const VcdWriter&) = delete;

@@ -1,5 +1,6 @@
 #include "bench.h"
 
+#include "frame.h"
 #include "protocol.h"
 #include "slave_pins.h"
 
@@ -13,40 +14,61 @@ namespace {
 pic18::SlaveRigConfig rig_config(const ScopeOptions &o) {
     pic18::SlaveRigConfig c;
     c.firmware = o.firmware;
-    c.scu_id = o.scu;
+    c.units = board_units(o.board);
+    c.scu_id = c.units == 1 ? o.scu : 0;
     c.spin_fast_forward = o.spin_fast_forward;
     return c;
+}
+
+// A signal's label: its name on a one-unit board, "uN.name" on the others.
+std::string label(int units, int unit, const std::string &name) {
+    return units == 1 ? name : "u" + std::to_string(unit) + "." + name;
 }
 
 } // namespace
 
 Bench::Bench(const ScopeOptions &o)
-    : rig_(std::make_unique<pic18::SlaveRig>(rig_config(o))), scu_(o.scu), commanding_(o.board == "slave") {
-    for (int i = 0; i < 3; ++i)
-        pwm_[static_cast<std::size_t>(i)] = &pin_recorder("RC" + std::to_string(i));
-    for (const std::string &s : o.signals) {
-        if (is_pin_name(s))
-            traces_.push_back({s, &pin_recorder(s), nullptr});
-        else
-            traces_.push_back({s, nullptr, &nets_.emplace_back(analog_net(s), s, kAnalogPeriod)});
+    : rig_(std::make_unique<pic18::SlaveRig>(rig_config(o))), commanding_(o.board != "slave-silent") {
+    for (int u = 0; u < units(); ++u) {
+        auto &pwm = pwm_.emplace_back();
+        for (int i = 0; i < 3; ++i) {
+            std::string pin = "RC" + std::to_string(i);
+            pwm[static_cast<std::size_t>(i)] = &pin_recorder(u, pin, label(units(), u, pin));
+        }
     }
+    for (const std::string &s : o.signals) {
+        SignalName n = split_signal(o.board, s);
+        if (is_pin_name(n.name))
+            traces_.push_back({s, &pin_recorder(n.unit, n.name, s), nullptr});
+        else
+            traces_.push_back({s, nullptr, &nets_.emplace_back(analog_net(n.unit, n.name), s, kAnalogPeriod)});
+    }
+    rig_->bus().on_frame([this](uint64_t, const can::Frame &f) {
+        ++bus_.frames;
+        bus_.bits += static_cast<uint64_t>(can::frame_length_bits(f) + can::kIntermissionBits);
+    });
 }
 
-const pic18::EdgeRecorder &Bench::pin_recorder(const std::string &name) {
+Move Bench::move_for(int unit) {
+    return {{30 - 8 * unit, -45 + 6 * unit, 20 - 6 * unit}, 25 + 5 * unit};
+}
+
+const pic18::EdgeRecorder &Bench::pin_recorder(int unit, const std::string &name, const std::string &label) {
     for (const pic18::EdgeRecorder &r : pins_)
-        if (r.label() == name)
+        if (r.label() == label)
             return r;
-    return pins_.emplace_back(rig_->mcu().pin(name), name);
+    return pins_.emplace_back(rig_->unit(unit).mcu().pin(name), label);
 }
 
 // AN0 is the pin; the others are multiplexer inputs (slave_pins.h).
-pic18::AnalogNet &Bench::analog_net(const std::string &name) {
+pic18::AnalogNet &Bench::analog_net(int unit, const std::string &name) {
     static const std::map<std::string, int> inputs{
         {"servo0", MUX_SERVO(0)}, {"servo1", MUX_SERVO(1)}, {"servo2", MUX_SERVO(2)}, {"FL", MUX_FORCE(0)},
         {"FR", MUX_FORCE(1)},     {"RL", MUX_FORCE(2)},     {"RR", MUX_FORCE(3)}};
+    pic18::SlaveUnit &u = rig_->unit(unit);
     if (name == "AN0")
-        return rig_->mcu().an(PIN_MUX_ADC_CHANNEL);
-    return rig_->mux().channel(inputs.at(name));
+        return u.mcu().an(PIN_MUX_ADC_CHANNEL);
+    return u.mux().channel(inputs.at(name));
 }
 
 std::vector<const pic18::EdgeRecorder *> Bench::digital() const {
@@ -65,19 +87,23 @@ std::vector<const pic18::AnalogRecorder *> Bench::analog() const {
     return out;
 }
 
-// A master's period: PWM on under position control, the home positions
-// until the slave's sensor packet 0 reports it calibrated, then the move.
+// A master's period, one packet per unit in unit order: PWM on under
+// position control, the home positions until the unit's sensor packet 0
+// reports it calibrated, then its move.
 void Bench::command(uint64_t cycle) {
-    auto last = rig_->master().last_sensor0(scu_);
-    bool calibrated = last && (last->state & STATE_CALIBRATED);
     uint8_t flags = ACT0_PWM_ON | LOCOMOTION_CONTROL;
-    if (calibrated)
-        rig_->master().actuate(cycle, scu_, flags, kMove, {kMoveTicks, kMoveTicks, kMoveTicks});
-    else
-        rig_->master().actuate(cycle, scu_, flags, {0, 0, 0});
+    for (int u = 0; u < units(); ++u) {
+        int scu = rig_->unit(u).scu_id();
+        auto last = rig_->master().last_sensor0(scu);
+        Move m = move_for(u);
+        if (last && (last->state & STATE_CALIBRATED))
+            rig_->master().actuate(cycle, scu, flags, m.position_deg, {m.ticks, m.ticks, m.ticks});
+        else
+            rig_->master().actuate(cycle, scu, flags, {0, 0, 0});
+    }
 }
 
-// The first packet goes one period in, once the slave is on the bus.
+// The first packets go one period in, once the slaves are on the bus.
 void Bench::run(uint64_t end) {
     uint64_t period = 20 * rig_->cycles_per_ms();
     while (rig_->now() < end) {

@@ -7,6 +7,7 @@
 #include "protocol.h"
 #include "summary.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,23 +28,33 @@ std::unique_ptr<std::ofstream> open_output(const std::string &path) {
     return f;
 }
 
-void print_row(const char *channel, const char *pin, const char *kind, const Spread &s, double us_per_cycle) {
-    std::printf("%-8s %-4s %-7s %6zu %11.3f %11.3f %11.3f %10.3f %9llu %11.1f %9llu %10llu\n", channel, pin, kind,
-                s.count, static_cast<double>(s.min) * us_per_cycle, s.mean * us_per_cycle,
+// Channel names are "servo0" on a one-unit board, "u3.servo0" on the others.
+int channel_width(const Bench &b) { return b.units() == 1 ? 8 : 10; }
+
+std::string unit_prefix(const Bench &b, int unit, const char *sep) {
+    return b.units() == 1 ? "" : "u" + std::to_string(unit) + sep;
+}
+
+void print_row(int width, const std::string &channel, const char *pin, const char *kind, const Spread &s,
+               double us_per_cycle) {
+    std::printf("%-*s %-4s %-7s %6zu %11.3f %11.3f %11.3f %10.3f %9llu %11.1f %9llu %10llu\n", width,
+                channel.c_str(), pin, kind, s.count, static_cast<double>(s.min) * us_per_cycle, s.mean * us_per_cycle,
                 static_cast<double>(s.max) * us_per_cycle, static_cast<double>(s.jitter()) * us_per_cycle,
                 static_cast<unsigned long long>(s.min), s.mean, static_cast<unsigned long long>(s.max),
                 static_cast<unsigned long long>(s.jitter()));
 }
 
 void print_table(const Bench &b, double us_per_cycle) {
-    std::printf("%-8s %-4s %-7s %6s %11s %11s %11s %10s %9s %11s %9s %10s\n", "channel", "pin", "kind", "count",
+    int w = channel_width(b);
+    std::printf("%-*s %-4s %-7s %6s %11s %11s %11s %10s %9s %11s %9s %10s\n", w, "channel", "pin", "kind", "count",
                 "min us", "mean us", "max us", "jitter us", "min Tcy", "mean Tcy", "max Tcy", "jitter Tcy");
-    for (int i = 0; i < 3; ++i) {
-        std::string channel = "servo" + std::to_string(i), pin = "RC" + std::to_string(i);
-        PwmStats s = pwm_stats(b.pwm(i).initial(), b.pwm(i).edges());
-        print_row(channel.c_str(), pin.c_str(), "period", s.period, us_per_cycle);
-        print_row(channel.c_str(), pin.c_str(), "width", s.width, us_per_cycle);
-    }
+    for (int u = 0; u < b.units(); ++u)
+        for (int i = 0; i < 3; ++i) {
+            std::string channel = unit_prefix(b, u, ".") + "servo" + std::to_string(i), pin = "RC" + std::to_string(i);
+            PwmStats s = pwm_stats(b.pwm(u, i).initial(), b.pwm(u, i).edges());
+            print_row(w, channel, pin.c_str(), "period", s.period, us_per_cycle);
+            print_row(w, channel, pin.c_str(), "width", s.width, us_per_cycle);
+        }
 }
 
 // The state byte of sensor packet 0 in words (protocol.h).
@@ -63,37 +74,84 @@ std::string state_words(uint8_t state) {
     return w.empty() ? "nothing set" : w;
 }
 
-void print_master(Bench &b, int scu) {
+// The unit's last sensor packet 0 and its servos' true angles.
+void print_unit(Bench &b, int unit) {
+    pic18::SlaveUnit &u = b.rig().unit(unit);
+    std::string p = unit_prefix(b, unit, " ");
+    if (auto s = b.rig().master().last_sensor0(u.scu_id())) {
+        std::printf("%slast sensor packet 0: positions %d %d %d deg, currents %d %d %d\n", p.c_str(),
+                    s->position_deg[0], s->position_deg[1], s->position_deg[2], s->current[0], s->current[1],
+                    s->current[2]);
+        std::printf("%s  state 0x%02X: %s\n", p.c_str(), s->state, state_words(s->state).c_str());
+    } else {
+        std::printf("%sno sensor packet 0 received\n", p.c_str());
+    }
+    for (int i = 0; i < 3; ++i)
+        std::printf("%sservo%d true angle %.2f deg\n", p.c_str(), i, u.servo(i).angle_deg(b.rig().now()));
+}
+
+void print_master(Bench &b) {
     pic18::MasterStandin &m = b.rig().master();
     std::printf("master stand-in: sent %d actuation packets; received %zu sensor packets 0, %zu sensor packets 1, %d "
                 "other frames\n",
                 m.sent_frames(), m.sensor0().size(), m.sensor1().size(), m.unexpected_frames());
-    if (auto s = m.last_sensor0(scu)) {
-        std::printf("last sensor packet 0: positions %d %d %d deg, currents %d %d %d\n", s->position_deg[0],
-                    s->position_deg[1], s->position_deg[2], s->current[0], s->current[1], s->current[2]);
-        std::printf("  state 0x%02X: %s\n", s->state, state_words(s->state).c_str());
-    }
-    for (int i = 0; i < 3; ++i)
-        std::printf("servo%d true angle %.2f deg\n", i, b.rig().servo(i).angle_deg(b.rig().now()));
+    for (int u = 0; u < b.units(); ++u)
+        print_unit(b, u);
 }
 
-std::string title(const ScopeOptions &o, double seconds) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "board %s, SCU %d, %g s", o.board.c_str(), o.scu, seconds);
-    return buf;
+// Frames delivered, their share of the run's bit times, and the error
+// frames the units counted (each unit counts the ones it saw).
+void print_bus(Bench &b, uint64_t end) {
+    can::Bus &bus = b.rig().bus();
+    uint64_t errors = 0;
+    for (int u = 0; u < b.units(); ++u)
+        errors += b.rig().unit(u).mcu().can().stats().errors;
+    double run_ns = static_cast<double>(end) * static_cast<double>(b.rig().mcu().tcy_ps()) * 1e-3;
+    double load = 100.0 * static_cast<double>(b.bus_figures().bits * bus.bit_ns()) / run_ns;
+    std::printf("CAN bus: %llu frames, %llu bits, bus load %.2f%%; errors seen by the units %llu\n",
+                static_cast<unsigned long long>(b.bus_figures().frames),
+                static_cast<unsigned long long>(b.bus_figures().bits), load, static_cast<unsigned long long>(errors));
 }
 
-void write_outputs(Bench &b, const ScopeOptions &o, std::ofstream *vcd, std::ofstream *png, uint64_t end) {
+std::string title(const ScopeOptions &o, const Bench &b) {
+    std::string t = "board " + o.board + ", ";
+    t += b.units() == 1 ? "SCU " + std::to_string(o.scu) : std::to_string(b.units()) + " units";
+    if (o.from > 0 || o.to < o.seconds)
+        return t + ", " + format_seconds(o.from) + " s to " + format_seconds(o.to) + " s";
+    return t + ", " + format_seconds(o.seconds) + " s";
+}
+
+uint64_t to_cycles(double seconds, uint64_t tcy_ps) {
+    return static_cast<uint64_t>(std::round(seconds * 1e12 / static_cast<double>(tcy_ps)));
+}
+
+// The VCD and the PNG show the window [from, to] of the run.
+void write_outputs(Bench &b, const ScopeOptions &o, std::ofstream *vcd, std::ofstream *png, Window w) {
     uint64_t tcy_ps = b.rig().mcu().tcy_ps();
     if (vcd)
-        pic18::write_vcd(*vcd, tcy_ps, b.digital(), b.analog(), end);
+        pic18::write_vcd(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
     if (png) {
-        Bytes bytes = encode_png(render_plot(b.traces(), end, tcy_ps, title(o, o.seconds)));
+        Bytes bytes = encode_png(render_plot(b.traces(), w, tcy_ps, title(o, b)));
         png->write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     }
     for (std::ofstream *f : {vcd, png})
         if (f && !f->flush())
             throw pic18::SimError("writing an output file failed");
+}
+
+void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
+    uint64_t tcy_ps = b.rig().mcu().tcy_ps();
+    if (b.units() == 1)
+        std::printf("scope: board %s, SCU %d, firmware %s\n", o.board.c_str(), o.scu, o.firmware.c_str());
+    else
+        std::printf("scope: board %s, %d units (SCU 0..%d), firmware %s\n", o.board.c_str(), b.units(),
+                    b.units() - 1, o.firmware.c_str());
+    std::printf("simulated %llu Tcy = %.6f s at %g MHz\n", static_cast<unsigned long long>(end),
+                static_cast<double>(end) * static_cast<double>(tcy_ps) * 1e-12, b.rig().config().fosc_hz / 1e6);
+    if (w.begin > 0 || w.end < end)
+        std::printf("window %llu..%llu Tcy (%s s to %s s) for the VCD and the PNG; the table covers the whole run\n",
+                    static_cast<unsigned long long>(w.begin), static_cast<unsigned long long>(w.end),
+                    format_seconds(o.from).c_str(), format_seconds(o.to).c_str());
 }
 
 int run(const ScopeOptions &o) {
@@ -102,19 +160,21 @@ int run(const ScopeOptions &o) {
     auto wall = std::chrono::steady_clock::now();
     Bench b(o);
     uint64_t tcy_ps = b.rig().mcu().tcy_ps();
-    auto end = static_cast<uint64_t>(std::max(1.0, std::round(o.seconds * 1e12 / static_cast<double>(tcy_ps))));
+    uint64_t end = std::max<uint64_t>(1, to_cycles(o.seconds, tcy_ps));
+    uint64_t begin = std::min(end - 1, to_cycles(o.from, tcy_ps));
+    Window w{begin, std::clamp(to_cycles(o.to, tcy_ps), begin + 1, end)};
     b.run(end);
     double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
-    std::printf("scope: board %s, SCU %d, firmware %s\n", o.board.c_str(), o.scu, o.firmware.c_str());
-    std::printf("simulated %llu Tcy = %.6f s at %g MHz\n", static_cast<unsigned long long>(end),
-                static_cast<double>(end) * static_cast<double>(tcy_ps) * 1e-12, b.rig().config().fosc_hz / 1e6);
+    print_header(o, b, end, w);
     print_table(b, static_cast<double>(tcy_ps) * 1e-6);
     if (b.commanding())
-        print_master(b, o.scu);
+        print_master(b);
+    print_bus(b, end);
     std::fflush(stdout);
-    pic18::print_mcu_summary(std::cout, b.rig().mcu(), end);
+    for (int u = 0; u < b.units(); ++u)
+        pic18::print_mcu_summary(std::cout, b.rig().unit(u).mcu(), end);
     std::cout.flush();
-    write_outputs(b, o, vcd.get(), png.get(), end);
+    write_outputs(b, o, vcd.get(), png.get(), w);
     std::printf("wall time %.3f s, real-time factor %.2f\n", wall_s, o.seconds / wall_s);
     return 0;
 }

@@ -3,18 +3,32 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace scope {
 
 namespace {
 
-double parse_seconds(const std::string &v) {
+double parse_number(const std::string &v, char **end) {
     errno = 0;
+    double d = std::strtod(v.c_str(), end);
+    return v.empty() || **end || errno ? std::nan("") : d;
+}
+
+double parse_seconds(const std::string &v) {
     char *end = nullptr;
-    double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end || errno || !(d > 0) || d > 3600)
+    double d = parse_number(v, &end);
+    if (!(d > 0) || d > 3600)
         throw UsageError("--seconds wants a number of seconds > 0 and at most 3600, not '" + v + "'");
+    return d;
+}
+
+double parse_instant(const std::string &option, const std::string &v) {
+    char *end = nullptr;
+    double d = parse_number(v, &end);
+    if (!(d >= 0) || d > 3600)
+        throw UsageError(option + " wants a number of seconds >= 0 and at most 3600, not '" + v + "'");
     return d;
 }
 
@@ -31,32 +45,76 @@ std::string known_signals() {
     return s;
 }
 
-std::vector<std::string> parse_signals(const std::string &v) {
+bool is_signal_name(const std::string &name) {
+    const auto &analog = analog_signal_names();
+    return is_pin_name(name) || std::find(analog.begin(), analog.end(), name) != analog.end();
+}
+
+std::vector<std::string> split_list(const std::string &v) {
     std::vector<std::string> out;
     std::size_t start = 0;
     for (;;) {
         std::size_t comma = v.find(',', start);
-        std::string item = v.substr(start, comma - start);
-        const auto &analog = analog_signal_names();
-        if (!is_pin_name(item) && std::find(analog.begin(), analog.end(), item) == analog.end())
-            throw UsageError("unknown signal '" + item + "' in --trace (" + known_signals() + ")");
-        if (std::find(out.begin(), out.end(), item) != out.end())
-            throw UsageError("signal '" + item + "' is named twice in --trace");
-        out.push_back(item);
+        out.push_back(v.substr(start, comma - start));
         if (comma == std::string::npos)
             return out;
         start = comma + 1;
     }
 }
 
+void check_signals(const ScopeOptions &o) {
+    std::vector<std::string> seen;
+    for (const std::string &s : o.signals) {
+        split_signal(o.board, s);
+        if (std::find(seen.begin(), seen.end(), s) != seen.end())
+            throw UsageError("signal '" + s + "' is named twice in --trace");
+        seen.push_back(s);
+    }
+}
+
+std::vector<std::string> default_signals(const std::string &board) {
+    if (board_units(board) == 1)
+        return {"RC0", "RC1", "RC2", "RB0", "AN0", "servo0", "servo1", "servo2"};
+    std::vector<std::string> out{"u0.RC0", "u0.RC1", "u0.RC2"};
+    for (int u = 1; u < board_units(board); ++u)
+        out.push_back("u" + std::to_string(u) + ".RC0");
+    for (const char *s : {"u0.servo0", "u0.servo1"})
+        out.emplace_back(s);
+    return out;
+}
+
 std::string parse_board(const std::string &v) {
     const auto &boards = board_names();
     if (std::find(boards.begin(), boards.end(), v) == boards.end())
-        throw UsageError("unknown board '" + v + "' (boards: slave, slave-silent)");
+        throw UsageError("unknown board '" + v + "' (boards: slave, slave-silent, robot)");
     return v;
 }
 
+// Checks that need every option: the window against the run, --scu and
+// the signals against the board.
+void finish(ScopeOptions &o, bool scu_given) {
+    if (scu_given && board_units(o.board) > 1)
+        throw UsageError("--scu is for the one-unit boards; board " + o.board + " has SCU ids 0.." +
+                         std::to_string(board_units(o.board) - 1));
+    if (o.to < 0)
+        o.to = o.seconds;
+    if (o.to > o.seconds)
+        throw UsageError("--to " + format_seconds(o.to) + " is past the run's end (--seconds " +
+                         format_seconds(o.seconds) + ")");
+    if (!(o.from < o.to))
+        throw UsageError("--from " + format_seconds(o.from) + " is not before --to " + format_seconds(o.to));
+    if (o.signals.empty())
+        o.signals = default_signals(o.board);
+    check_signals(o);
+}
+
 } // namespace
+
+std::string format_seconds(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", s);
+    return buf;
+}
 
 const std::vector<std::string> &analog_signal_names() {
     static const std::vector<std::string> names{"AN0", "servo0", "servo1", "servo2", "FL", "FR", "RL", "RR"};
@@ -71,12 +129,35 @@ bool is_pin_name(const std::string &n) {
 }
 
 const std::vector<std::string> &board_names() {
-    static const std::vector<std::string> names{"slave", "slave-silent"};
+    static const std::vector<std::string> names{"slave", "slave-silent", "robot"};
     return names;
+}
+
+int board_units(const std::string &board) { return board == "robot" ? 8 : 1; }
+
+// "uN." names unit N on a multi-unit board; one-unit boards take plain names.
+SignalName split_signal(const std::string &board, const std::string &signal) {
+    int units = board_units(board);
+    bool prefixed = signal.size() > 3 && signal[0] == 'u' && signal[1] >= '0' && signal[1] <= '9' && signal[2] == '.';
+    std::string name = prefixed ? signal.substr(3) : signal;
+    if (!is_signal_name(name))
+        throw UsageError("unknown signal '" + signal + "' in --trace (" + known_signals() +
+                         (units > 1 ? "; each after a unit prefix u0. .. u" + std::to_string(units - 1) + ".)" : ")"));
+    if (units == 1 && prefixed)
+        throw UsageError("signal '" + signal + "': board " + board + " has one unit, name its signals plainly ('" +
+                         name + "')");
+    if (units > 1 && !prefixed)
+        throw UsageError("signal '" + signal + "' needs a unit prefix on board " + board + " (u0." + name + " .. u" +
+                         std::to_string(units - 1) + "." + name + ")");
+    int unit = prefixed ? signal[1] - '0' : 0;
+    if (unit >= units)
+        throw UsageError("signal '" + signal + "': board " + board + " has units u0..u" + std::to_string(units - 1));
+    return {unit, name};
 }
 
 ScopeOptions parse_options(const std::vector<std::string> &args) {
     ScopeOptions o;
+    bool scu_given = false;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         auto value = [&]() -> const std::string & {
@@ -94,23 +175,29 @@ ScopeOptions parse_options(const std::vector<std::string> &args) {
             o.vcd_path = value();
         else if (a == "--png")
             o.png_path = value();
+        else if (a == "--from")
+            o.from = parse_instant(a, value());
+        else if (a == "--to")
+            o.to = parse_instant(a, value());
         else if (a == "--trace")
-            o.signals = parse_signals(value());
+            o.signals = split_list(value());
         else if (a == "--firmware")
             o.firmware = value();
         else if (a == "--scu")
-            o.scu = parse_scu(value());
+            o.scu = parse_scu(value()), scu_given = true;
         else if (a == "--no-spin-ff")
             o.spin_fast_forward = false;
         else
             throw UsageError("unknown option '" + a + "' (see --help)");
     }
+    if (!o.help)
+        finish(o, scu_given);
     return o;
 }
 
 const char *usage_text() {
-    return R"(usage: scope [--board NAME] [--seconds S] [--vcd FILE] [--png FILE] [--trace SIGNALS]
-             [--firmware FILE] [--scu N] [--no-spin-ff]
+    return R"(usage: scope [--board NAME] [--seconds S] [--from S] [--to S] [--vcd FILE]
+             [--png FILE] [--trace SIGNALS] [--firmware FILE] [--scu N] [--no-spin-ff]
 
 Runs a board for S seconds of simulated time, records the signals, prints the
 period and pulse width of each PWM channel (RC0..RC2: servos 0..2), and writes
@@ -123,34 +210,49 @@ the recording as a VCD and a PNG on request.
                     slave reports calibration, then a move to 30, -45, 20 deg
                     over 25 ticks (0.5 s).
                     slave-silent: the same board, the master sending nothing.
+                    robot: eight slave boards, SCU ids 0..7, on one CAN bus;
+                    the master polls every unit each 20 ms, home until it
+                    reports calibration, then unit N moves to 30-8N, -45+6N,
+                    20-6N deg over 25+5N ticks.
   --seconds S       simulated time, > 0 and at most 3600 (default 4: the
                     slave firmware calibrates, then the move starts)
+  --from S, --to S  the window of simulated time the VCD and the PNG show,
+                    0 <= from < to <= --seconds (default the whole run); the
+                    table and the summaries cover the whole run
   --vcd FILE        write the signals as a VCD, time unit 1 Tcy: pins as
                     1-bit wires, analog signals as real variables (volts)
   --png FILE        draw the signals as a PNG: pins as 0/1 lanes, analog
                     signals as lines scaled to their range, a time axis
   --trace SIGNALS   comma-separated signals to record (default
-                    RC0,RC1,RC2,RB0,AN0,servo0,servo1,servo2):
+                    RC0,RC1,RC2,RB0,AN0,servo0,servo1,servo2; on robot
+                    u0.RC0,u0.RC1,u0.RC2,u1.RC0,...,u7.RC0,u0.servo0,u0.servo1):
                       RA0-RA5, RB0-RB7, RC0-RC7   the MCU's pins
                       AN0                         the multiplexer's output Z at
                                                   the AN0 pin (source side)
                       servo0, servo1, servo2      the servos' output lines
                                                   (pot plus current bumps), Y0-Y2
                       FL, FR, RL, RR              the foot force sensors, Y3-Y6
+                    on robot each name takes its unit's prefix u0. .. u7.
+                    (u3.RC0, u3.servo1); the one-unit boards take plain names.
                     analog signals are sampled every 10 us and at each change
-  --firmware FILE   the slave firmware (default: build/firmware/slave.so of
-                    the build tree this scope was built in)
-  --scu N           the SCU id on the board's jumpers RA1..RA3, 0..7 (default 0)
+  --firmware FILE   the slave firmware, every unit's (default:
+                    build/firmware/slave.so of the build tree this scope was
+                    built in)
+  --scu N           the SCU id on the board's jumpers RA1..RA3, 0..7 (default
+                    0); one-unit boards only
   --no-spin-ff      run spin loops iteration by iteration (same results, slower)
   --help            this text
 
 The table has one row each for period (rising to rising edge) and pulse width
-(rising to falling edge) of each channel: count, min, mean, max and jitter
-(max - min), in us and in Tcy.
+(rising to falling edge) of each channel of each unit: count, min, mean, max
+and jitter (max - min), in us and in Tcy.  Then the master's traffic, each
+unit's last sensor packet 0, the CAN bus's frames and load, and each MCU's
+summary.
 
 Exit status: 0 after a run; 1 for an unusable firmware file or a firmware
 fault; 2 for a usage error (unknown option, bad number, unknown board or
-signal, a file that cannot be written).  Errors are one line on stderr.
+signal, a window outside the run, a file that cannot be written).  Errors are
+one line on stderr.
 )";
 }
 

@@ -25,41 +25,43 @@ std::string format(const char *f, double v) {
     return buf;
 }
 
-void draw_digital(Canvas &c, const pic18::EdgeRecorder &r, uint64_t end, int top) {
+void draw_digital(Canvas &c, const pic18::EdgeRecorder &r, Window w, int top) {
     int high = top + 5, low = top + kDigitalLane - 7;
-    std::vector<LevelSpan> cols = digital_columns(r.initial(), r.edges(), end, kPlotColumns);
+    std::vector<LevelSpan> cols = digital_columns(r.initial(), r.edges(), w, kPlotColumns);
     for (int x = 0; x < kPlotColumns; ++x) {
         const LevelSpan &s = cols[static_cast<std::size_t>(x)];
         c.vline(kLeft + x, s.high ? high : low, s.low ? low : high, kDigital);
     }
 }
 
-// Scaled to the trace's own range, labelled with it.
-void draw_analog(Canvas &c, const pic18::AnalogRecorder &r, uint64_t end, int top) {
-    auto [lo_it, hi_it] = std::minmax_element(r.samples().begin(), r.samples().end(),
-                                              [](const auto &a, const auto &b) { return a.volts < b.volts; });
-    double lo = lo_it->volts, hi = hi_it->volts;
+// Scaled to the trace's own range within the window, labelled with it.
+void draw_analog(Canvas &c, const pic18::AnalogRecorder &r, Window w, int top) {
+    std::vector<ValueSpan> cols = analog_columns(r.samples(), w, kPlotColumns);
+    double lo = cols.front().min, hi = cols.front().max;
+    for (const ValueSpan &s : cols)
+        lo = std::min(lo, s.min), hi = std::max(hi, s.max);
     if (hi - lo < 1e-9)
         lo -= 0.5, hi += 0.5;
     int y0 = top + 4, y1 = top + kAnalogLane - 6;
     auto y = [&](double v) { return y1 - static_cast<int>(std::lround((v - lo) / (hi - lo) * (y1 - y0))); };
-    std::vector<ValueSpan> cols = analog_columns(r.samples(), end, kPlotColumns);
     for (int x = 0; x < kPlotColumns; ++x)
         c.vline(kLeft + x, y(cols[static_cast<std::size_t>(x)].min), y(cols[static_cast<std::size_t>(x)].max), kAnalog);
     c.text(kLeft - 6 - Canvas::text_width(format("%.3gV", hi)), y0, format("%.3gV", hi), kRule);
     c.text(kLeft - 6 - Canvas::text_width(format("%.3gV", lo)), y1 - 6, format("%.3gV", lo), kRule);
 }
 
-void draw_axis(Canvas &c, uint64_t end, uint64_t tcy_ps, int top, int bottom) {
-    double seconds = static_cast<double>(end) * static_cast<double>(tcy_ps) * 1e-12;
+// Ticks at multiples of the step, labelled in time from the run's start.
+void draw_axis(Canvas &c, Window w, uint64_t tcy_ps, int top, int bottom) {
+    double t0 = static_cast<double>(w.begin) * static_cast<double>(tcy_ps) * 1e-12;
+    double seconds = static_cast<double>(w.end - w.begin) * static_cast<double>(tcy_ps) * 1e-12;
     double step = tick_step(seconds);
     bool ms = step >= 1e-3;
     c.hline(kLeft, kLeft + kPlotColumns - 1, bottom, kInk);
-    for (int k = 0; k * step <= seconds * (1 + 1e-12); ++k) {
-        int x = kLeft + static_cast<int>(std::lround(k * step / seconds * (kPlotColumns - 1)));
+    for (auto k = static_cast<long long>(std::ceil(t0 / step - 1e-9)); k * step - t0 <= seconds * (1 + 1e-12); ++k) {
+        int x = kLeft + static_cast<int>(std::lround((k * step - t0) / seconds * (kPlotColumns - 1)));
         c.vline(x, top, bottom - 1, kGrid);
         c.vline(x, bottom, bottom + 3, kInk);
-        std::string label = format("%g", k * step * (ms ? 1e3 : 1e6));
+        std::string label = format("%.10g", k * step * (ms ? 1e3 : 1e6));
         c.text(x - Canvas::text_width(label) / 2, bottom + 6, label, kInk);
     }
     c.text(kLeft + kPlotColumns - Canvas::text_width(ms ? "ms" : "us"), bottom + 18, ms ? "ms" : "us", kInk);
@@ -75,23 +77,22 @@ double tick_step(double seconds) {
                 return decade * m;
 }
 
-IndexedImage render_plot(const std::vector<PlotTrace> &traces, uint64_t end_cycle, uint64_t tcy_ps,
-                         const std::string &title) {
+IndexedImage render_plot(const std::vector<PlotTrace> &traces, Window w, uint64_t tcy_ps, const std::string &title) {
     int lanes = 0;
     for (const PlotTrace &t : traces)
         lanes += lane_height(t);
     Canvas c(kLeft + kPlotColumns + kRight, kTitle + lanes + kAxis, kBackground);
     c.text(kLeft, 6, title, kInk);
     int bottom = kTitle + lanes;
-    draw_axis(c, end_cycle, tcy_ps, kTitle, bottom);
+    draw_axis(c, w, tcy_ps, kTitle, bottom);
     int top = kTitle;
     for (const PlotTrace &t : traces) {
         c.hline(kLeft, kLeft + kPlotColumns - 1, top, kRule);
         c.text(6, top + lane_height(t) / 2 - 3, t.name, kInk);
         if (t.digital)
-            draw_digital(c, *t.digital, end_cycle, top);
+            draw_digital(c, *t.digital, w, top);
         else
-            draw_analog(c, *t.analog, end_cycle, top);
+            draw_analog(c, *t.analog, w, top);
         top += lane_height(t);
     }
     return c.image(kPalette);

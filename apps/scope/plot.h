@@ -4,6 +4,7 @@
 #pragma once
 
 #include "png.h"
+#include "raster.h"
 #include "recorder.h"
 
 #include <string>
@@ -20,9 +21,9 @@ struct PlotTrace {
 
 constexpr int kPlotColumns = 1000; // pixels across the time axis
 
-// `end_cycle` > 0 is the run's length; `tcy_ps` labels the axis in time.
-IndexedImage render_plot(const std::vector<PlotTrace> &traces, uint64_t end_cycle, uint64_t tcy_ps,
-                         const std::string &title);
+// The window of cycles drawn (begin < end); `tcy_ps` labels the axis in
+// time from the run's start.
+IndexedImage render_plot(const std::vector<PlotTrace> &traces, Window w, uint64_t tcy_ps, const std::string &title);
 
 // The axis' tick step in seconds: 1, 2 or 5 times a power of ten giving at
 // most ten steps over `seconds`.

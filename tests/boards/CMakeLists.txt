@@ -9,6 +9,9 @@ target_link_libraries(test_boards PRIVATE pic18boards GTest::gtest_main)
 target_compile_definitions(test_boards PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   PLANT_DIR="${PROJECT_SOURCE_DIR}/plant")
 add_dependencies(test_boards boards_rig_wiring boards_can_answer boards_pwm3)
+# Several units of the slave firmware on one bus (target `slave`, firmware/slave).
+target_compile_definitions(test_boards PRIVATE SLAVE_FIRMWARE="${PROJECT_BINARY_DIR}/firmware/slave.so")
+add_dependencies(test_boards slave)
 gtest_discover_tests(test_boards PROPERTIES LABELS unit)
 
 add_executable(test_scope test_scope.cpp)
@@ -34,7 +37,7 @@ scope_test(deterministic ${scope_check} deterministic ${scope} ${pwm3})
 set_tests_properties(cli_scope_deterministic PROPERTIES LABELS "cli;timing")
 scope_test(unknown_option ${scope_error} 2 "^scope: unknown option '--frobnicate'" --frobnicate)
 scope_test(bad_seconds ${scope_error} 2 "--seconds wants a number of seconds > 0" --seconds -1)
-scope_test(unknown_board ${scope_error} 2 "unknown board 'master' .boards: slave, slave-silent." --board master)
+scope_test(unknown_board ${scope_error} 2 "unknown board 'master' .boards: slave, slave-silent, robot." --board master)
 scope_test(unknown_signal ${scope_error} 2 "unknown signal 'RD0' in --trace" --trace RC0,RD0)
 scope_test(unwritable_vcd ${scope_error} 2 "cannot write /nonexistent/s.vcd"
            --firmware ${pwm3} --vcd /nonexistent/s.vcd)
@@ -42,11 +45,34 @@ scope_test(unwritable_png ${scope_error} 2 "cannot write /nonexistent/s.png"
            --firmware ${pwm3} --png /nonexistent/s.png)
 scope_test(missing_firmware ${scope_error} 1 "nope.so: cannot open" --firmware ${CMAKE_CURRENT_BINARY_DIR}/nope.so)
 scope_test(bad_scu ${scope_error} 2 "--scu wants an SCU id 0..7, not '9'" --scu 9)
+scope_test(robot_scu ${scope_error} 2 "--scu is for the one-unit boards. board robot has SCU ids 0..7"
+           --board robot --scu 3)
+# Signals of a multi-unit board carry their unit's prefix; one-unit boards take plain names.
+scope_test(robot_plain_signal ${scope_error} 2 "signal 'RC0' needs a unit prefix on board robot .u0.RC0 .. u7.RC0."
+           --board robot --trace u0.RC1,RC0)
+scope_test(robot_bad_unit ${scope_error} 2 "signal 'u8.RC0': board robot has units u0..u7" --trace u8.RC0 --board robot)
+scope_test(robot_unknown_signal ${scope_error} 2 "unknown signal 'u3.RD0' in --trace" --board robot --trace u3.RD0)
+scope_test(robot_twice ${scope_error} 2 "signal 'u3.RC0' is named twice" --board robot --trace u3.RC0,u3.RC0)
+scope_test(slave_prefixed_signal ${scope_error} 2 "signal 'u0.RC0': board slave has one unit, name its signals plainly"
+           --trace u0.RC0)
+# The window --from/--to.
+scope_test(window ${scope_check} window ${scope} ${pwm3})
+scope_test(window_empty ${scope_error} 2 "--from 0.5 is not before --to 0.5" --seconds 1 --from 0.5 --to 0.5)
+scope_test(window_past_end ${scope_error} 2 "--to 2 is past the run's end .--seconds 1." --to 2 --seconds 1)
+scope_test(window_from_past_end ${scope_error} 2 "--from 2 is not before --to 1" --from 2 --seconds 1)
+scope_test(window_negative ${scope_error} 2 "--from wants a number of seconds >= 0 and at most 3600, not '-1'"
+           --from -1)
+scope_test(window_bad_number ${scope_error} 2 "--to wants a number of seconds >= 0 and at most 3600, not '1s'" --to 1s)
 # The slave firmware (target `slave`, firmware/slave) on the default board.
 if(TARGET slave)
   scope_test(slave_default_board ${scope_check} slave ${scope})
+  scope_test(robot ${scope_check} robot ${scope})
   # Through calibration into the move: CAN traffic, the leg's loads, the cubic.
   scope_test(slave_deterministic ${scope_check} deterministic ${scope} ${PROJECT_BINARY_DIR}/firmware/slave.so
              slave 3.2)
-  set_tests_properties(cli_scope_slave_default_board cli_scope_slave_deterministic PROPERTIES LABELS "cli;timing")
+  # Eight units for 3.2 s: calibration and every unit's move on one bus.
+  scope_test(robot_deterministic ${scope_check} deterministic ${scope} ${PROJECT_BINARY_DIR}/firmware/slave.so
+             robot 3.2)
+  set_tests_properties(cli_scope_slave_default_board cli_scope_slave_deterministic cli_scope_robot
+                       cli_scope_robot_deterministic PROPERTIES LABELS "cli;timing")
 endif()

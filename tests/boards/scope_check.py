@@ -6,7 +6,9 @@
   vcd FW                    wires for pins, reals for analog signals
   deterministic FW [BOARD SECONDS]  two runs, and one without spin fast-forward, give the same
                             outputs (default: the silent board for 0.1 s)
-  slave                     the slave firmware on the default board: 20 ms periods, 1-2 ms pulses"""
+  slave                     the slave firmware on the default board: 20 ms periods, 1-2 ms pulses
+  robot                     the slave firmware on eight units: 8 x 3 channels at 20 ms, every unit answering
+  window FW                 --from/--to: the VCD spans the window only, the table the whole run"""
 import os
 import re
 import struct
@@ -34,7 +36,7 @@ def rows(out):
     """{(channel, kind): [count, min us, mean us, max us, jitter us, min, mean, max, jitter Tcy]}"""
     table = {}
     for line in out.splitlines():
-        m = re.match(r"(servo\d) +(RC\d) +(period|width) +(.*)$", line)
+        m = re.match(r"((?:u\d\.)?servo\d) +(RC\d) +(period|width) +(.*)$", line)
         if m:
             table[(m.group(1), m.group(3))] = [float(v) for v in m.group(4).split()]
     return table
@@ -42,7 +44,7 @@ def rows(out):
 
 def help_lists_everything(scope):
     out = run([scope, "--help"])
-    for word in ("--board", "--seconds", "--vcd", "--png", "--trace", "--firmware", "--scu", "--no-spin-ff",
+    for word in ("--board", "--seconds", "--from", "--to", "robot", "u3.RC0", "--vcd", "--png", "--trace", "--firmware", "--scu", "--no-spin-ff",
                  "--help", "slave-silent", "RA0-RA5", "AN0", "servo0", "FL", "FR", "RL", "RR", "jitter"):
         if word not in out:
             fail(f"--help does not mention {word}")
@@ -152,10 +154,57 @@ def slave_default_board(scope):
     print(out)
 
 
+def robot(scope):
+    out = run([scope, "--board", "robot", "--seconds", "0.5"])
+    t = rows(out)
+    if len(t) != 8 * 3 * 2:
+        fail(f"{len(t)} rows, wanted 8 units x 3 channels x (period, width):\n{out}")
+    for u in range(8):
+        for ch in range(3):
+            p, w = t[(f"u{u}.servo{ch}", "period")], t[(f"u{u}.servo{ch}", "width")]
+            if p[0] < 20 or p[5] != 200000 or p[7] != 200000:
+                fail(f"u{u}.servo{ch} periods {p}, wanted 200000 Tcy exactly:\n{out}")
+            if not (900 <= w[1] and w[3] <= 2100):
+                fail(f"u{u}.servo{ch} pulse widths {w[1]}..{w[3]} us outside 1-2 ms:\n{out}")
+        if not re.search(rf"^u{u} last sensor packet 0: positions", out, re.M):
+            fail(f"unit {u} never answered:\n{out}")
+        if f"slave{u}  firmware" not in out:
+            fail(f"no MCU summary of slave{u}:\n{out}")
+    m = re.search(r"sent (\d+) actuation packets; received (\d+) sensor packets 0, \d+ sensor packets 1, 0 other", out)
+    if not m or int(m.group(1)) != 24 * 8 or int(m.group(2)) != int(m.group(1)):
+        fail(f"master traffic, wanted 24 periods x 8 units each answered:\n{out}")
+    bus = re.search(r"^CAN bus: (\d+) frames, \d+ bits, bus load ([\d.]+)%; errors seen by the units 0$", out, re.M)
+    if not bus or int(bus.group(1)) != 2 * 24 * 8 or not 1 < float(bus.group(2)) < 50:
+        fail(f"bus figures:\n{out}")
+    print("ok: eight units, 3 channels each at 200000 Tcy, every unit answered")
+    print(out)
+
+
+def window(scope, fw):
+    with tempfile.TemporaryDirectory() as tmp:
+        vcd, png = os.path.join(tmp, "w.vcd"), os.path.join(tmp, "w.png")
+        out = run([scope, *SILENT, "--firmware", fw, "--seconds", "0.2", "--from", "0.1", "--to", "0.125",
+                   "--vcd", vcd, "--png", png, "--trace", "RC0,servo0"])
+        text = open(vcd).read()
+        png_chunks(open(png, "rb").read())
+    stamps = [int(s) for s in re.findall(r"^#(\d+)$", text, re.M)]
+    if stamps[0] != 1000000 or stamps[-1] != 1250000 or sorted(stamps) != stamps:
+        fail(f"VCD times {stamps[:3]}..{stamps[-3:]}, wanted 1000000..1250000")
+    rises = re.findall(r"^1!$", text, re.M)
+    if len(rises) != 2:
+        fail(f"{len(rises)} RC0 rises in 25 ms, wanted 2")
+    if "window 1000000..1250000 Tcy (0.1 s to 0.125 s)" not in out:
+        fail(f"no window line:\n{out}")
+    if rows(out)[("servo0", "period")][0] < 8:
+        fail(f"the table does not cover the whole run:\n{out}")
+    print(f"ok: VCD from #{stamps[0]} to #{stamps[-1]}, table over the whole run")
+
+
 def main():
     check, scope, args = sys.argv[1], sys.argv[2], sys.argv[3:]
     checks = {"help": help_lists_everything, "table": table_has_three_channels, "png": png_decodes,
-              "vcd": vcd_declares, "deterministic": deterministic, "slave": slave_default_board}
+              "vcd": vcd_declares, "deterministic": deterministic, "slave": slave_default_board, "robot": robot,
+              "window": window}
     if check not in checks:
         fail(f"unknown check {check}")
     checks[check](scope, *args)

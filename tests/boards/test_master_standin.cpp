@@ -93,6 +93,21 @@ TEST(MasterStandin, FramesGoInQueueOrderFromTheirCycle) {
     EXPECT_GT(b.peer.got[1].first, b.peer.got[0].first + 100 * kBitNs);
 }
 
+// Queued ahead: when the first frame is done the next one is not due yet;
+// the bus asks again at its cycle (a node's later request is kept, not
+// absorbed into the earlier one it still had).
+TEST(MasterStandin, FramesQueuedAheadGoAtTheirCycles) {
+    Bench b;
+    for (uint64_t cycle : {0, 20'000, 40'000})
+        b.master.actuate(cycle, 1, 0, {1, 1, 1});
+    b.bus.advance_to(10'000'000);
+    ASSERT_EQ(b.peer.got.size(), 3u);
+    EXPECT_GT(b.peer.got[1].first, 2'000'000u);
+    EXPECT_LT(b.peer.got[1].first, 2'200'000u);
+    EXPECT_GT(b.peer.got[2].first, 4'000'000u);
+    EXPECT_EQ(b.master.sent_frames(), 3);
+}
+
 TEST(MasterStandin, DecodesSensorPackets) {
     Bench b;
     b.peer.send(frame(PROTO_ID(PROTO_KIND_SENS0, 4), {STATE_PWM | STATE_CALIBRATED, 0xF6, 20, 0x80, 0, 55, 100, 9}));

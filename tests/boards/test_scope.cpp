@@ -119,7 +119,7 @@ TEST(Png, BadImagesAreRefused) {
 
 // Ten columns of 10 cycles: an edge inside a column shows both levels.
 TEST(Raster, DigitalColumnsShowTheLevelsOfEachColumn) {
-    auto cols = digital_columns(false, {{25, true}, {30, false}, {75, true}}, 100, 10);
+    auto cols = digital_columns(false, {{25, true}, {30, false}, {75, true}}, {0, 100}, 10);
     std::string shape;
     for (const LevelSpan &s : cols)
         shape += s.low && s.high ? '|' : s.high ? '^' : '_';
@@ -128,7 +128,7 @@ TEST(Raster, DigitalColumnsShowTheLevelsOfEachColumn) {
 
 TEST(Raster, AnalogColumnsSpanTheirMinAndMax) {
     std::vector<pic18::AnalogSample> s{{0, 1.0}, {15, 3.0}, {17, 0.5}, {40, 2.0}};
-    auto cols = analog_columns(s, 50, 5);
+    auto cols = analog_columns(s, {0, 50}, 5);
     EXPECT_DOUBLE_EQ(cols[0].min, 1.0);
     EXPECT_DOUBLE_EQ(cols[0].max, 1.0);
     EXPECT_DOUBLE_EQ(cols[1].min, 0.5);
@@ -136,10 +136,27 @@ TEST(Raster, AnalogColumnsSpanTheirMinAndMax) {
     EXPECT_DOUBLE_EQ(cols[2].max, 0.5);
     EXPECT_DOUBLE_EQ(cols[4].min, 0.5);
     EXPECT_DOUBLE_EQ(cols[4].max, 2.0);
-    EXPECT_THROW(analog_columns({}, 50, 5), std::invalid_argument);
+    EXPECT_THROW(analog_columns({}, {0, 50}, 5), std::invalid_argument);
 }
 
 // The glyph of '1': its stem in the middle column, its foot three wide.
+// A window of 50 cycles from cycle 50 over five columns: the level and the
+// value held at its begin come from before it.
+TEST(Raster, ColumnsOfAWindow) {
+    auto cols = digital_columns(false, {{25, true}, {30, false}, {45, true}, {75, false}}, {50, 100}, 5);
+    std::string shape;
+    for (const LevelSpan &s : cols)
+        shape += s.low && s.high ? '|' : s.high ? '^' : '_';
+    EXPECT_EQ(shape, "^^|__");
+    std::vector<pic18::AnalogSample> s{{0, 1.0}, {40, 2.0}, {50, 3.0}, {85, 0.5}};
+    auto spans = analog_columns(s, {45, 95}, 5);
+    EXPECT_DOUBLE_EQ(spans[0].min, 2.0);
+    EXPECT_DOUBLE_EQ(spans[0].max, 3.0);
+    EXPECT_DOUBLE_EQ(spans[1].max, 3.0);
+    EXPECT_DOUBLE_EQ(spans[4].min, 0.5);
+    EXPECT_THROW(digital_columns(false, {}, {50, 50}, 5), std::invalid_argument);
+}
+
 TEST(Raster, TextDrawsTheFontsGlyphs) {
     Canvas c(20, 10, 0);
     EXPECT_EQ(c.text(1, 1, "1", 5), 7);
@@ -167,7 +184,7 @@ TEST(Plot, LanesForEachTrace) {
     pic18::AnalogRecorder a(net, "servo0", 10);
     net.drive(600, 2.0, 100);
     a.finish(1000);
-    IndexedImage im = render_plot({{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}}, 1000, 100'000, "t");
+    IndexedImage im = render_plot({{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}}, {0, 1000}, 100'000, "t");
     EXPECT_EQ(im.width, 100 + kPlotColumns + 16);
     EXPECT_EQ(im.height, 20 + 28 + 72 + 30);
     EXPECT_NO_THROW(encode_png(im));
@@ -195,11 +212,47 @@ TEST(ScopeOptions, BadOptionsSayWhy) {
     EXPECT_EQ(message({"--seconds", "0"}), "--seconds wants a number of seconds > 0 and at most 3600, not '0'");
     EXPECT_EQ(message({"--seconds", "1x"}), "--seconds wants a number of seconds > 0 and at most 3600, not '1x'");
     EXPECT_EQ(message({"--seconds"}), "--seconds needs a value (see --help)");
-    EXPECT_EQ(message({"--board", "master"}), "unknown board 'master' (boards: slave, slave-silent)");
+    EXPECT_EQ(message({"--board", "master"}), "unknown board 'master' (boards: slave, slave-silent, robot)");
     EXPECT_EQ(message({"--scu", "8"}), "--scu wants an SCU id 0..7, not '8'");
     EXPECT_EQ(message({"--trace", "RC0,RA6"}).substr(0, 32), "unknown signal 'RA6' in --trace ");
     EXPECT_EQ(message({"--trace", "RC0,"}).substr(0, 29), "unknown signal '' in --trace ");
     EXPECT_EQ(message({"--trace", "FL,FL"}), "signal 'FL' is named twice in --trace");
+}
+
+// Unit prefixes on the robot board only; the default trace follows the board.
+TEST(ScopeOptions, UnitPrefixesNameTheRobotsUnits) {
+    ScopeOptions o = parse_options({"--board", "robot", "--trace", "u7.servo2,u0.RC0"});
+    EXPECT_EQ(o.signals, (std::vector<std::string>{"u7.servo2", "u0.RC0"}));
+    SignalName n = split_signal("robot", "u7.servo2");
+    EXPECT_EQ(n.unit, 7);
+    EXPECT_EQ(n.name, "servo2");
+    EXPECT_EQ(split_signal("slave", "RB0").unit, 0);
+    EXPECT_EQ(parse_options({"--board", "robot"}).signals.front(), "u0.RC0");
+    EXPECT_EQ(parse_options({"--board", "robot"}).signals.size(), 12u);
+    EXPECT_EQ(board_units("robot"), 8);
+    EXPECT_EQ(board_units("slave-silent"), 1);
+    EXPECT_EQ(message({"--board", "robot", "--trace", "RC0"}),
+              "signal 'RC0' needs a unit prefix on board robot (u0.RC0 .. u7.RC0)");
+    EXPECT_EQ(message({"--trace", "u1.FL"}), "signal 'u1.FL': board slave has one unit, name its signals plainly ('FL')");
+    EXPECT_EQ(message({"--trace", "u9.FL", "--board", "robot"}), "signal 'u9.FL': board robot has units u0..u7");
+    EXPECT_EQ(message({"--trace", "u1.XX", "--board", "robot"}).substr(0, 35), "unknown signal 'u1.XX' in --trace (");
+    EXPECT_EQ(message({"--board", "robot", "--scu", "1"}),
+              "--scu is for the one-unit boards; board robot has SCU ids 0..7");
+}
+
+TEST(ScopeOptions, TheWindowLiesInTheRun) {
+    ScopeOptions o = parse_options({"--seconds", "2"});
+    EXPECT_DOUBLE_EQ(o.from, 0);
+    EXPECT_DOUBLE_EQ(o.to, 2);
+    o = parse_options({"--to", "1.5", "--from", "1.48"});
+    EXPECT_DOUBLE_EQ(o.from, 1.48);
+    EXPECT_DOUBLE_EQ(o.to, 1.5);
+    EXPECT_EQ(message({"--from", "4"}), "--from 4 is not before --to 4");
+    EXPECT_EQ(message({"--from", "1", "--to", "0.5"}), "--from 1 is not before --to 0.5");
+    EXPECT_EQ(message({"--to", "5"}), "--to 5 is past the run's end (--seconds 4)");
+    EXPECT_EQ(message({"--from", "x"}), "--from wants a number of seconds >= 0 and at most 3600, not 'x'");
+    EXPECT_EQ(message({"--to", "-0.1"}), "--to wants a number of seconds >= 0 and at most 3600, not '-0.1'");
+    EXPECT_EQ(message({"--to"}), "--to needs a value (see --help)");
 }
 
 // A wave is sampled on the grid from the drive that was in force, even
@@ -235,6 +288,28 @@ TEST(AnalogRecorder, VcdHasRealVariablesAfterTheWires) {
     EXPECT_NE(vcd.find("#3\n1!\nr2.25 \"\n#9\n"), std::string::npos);
 }
 
+// A window's file starts at its begin with the values in force just
+// before it and ends at its end; changes outside it are left out.
+TEST(AnalogRecorder, VcdOfAWindow) {
+    pic18::Pin pin("RC0");
+    pic18::EdgeRecorder e(pin, "RC0");
+    pic18::AnalogNet net("AN0");
+    net.drive(0, 1.5, 100);
+    pic18::AnalogRecorder a(net, "AN0", 10);
+    pin.drive_external(3, true);
+    net.drive(4, 2.25, 100);
+    pin.drive_external(6, false);
+    pin.drive_external(12, true);
+    a.finish(20);
+    std::ostringstream out;
+    pic18::write_vcd(out, 100'000, {&e}, {&a}, 5, 10);
+    std::string vcd = out.str();
+    EXPECT_NE(vcd.find("$enddefinitions $end\n#5\n$dumpvars\n1!\nr2.25 \"\n$end\n#6\n0!\n#10\n"), std::string::npos)
+        << vcd;
+    EXPECT_EQ(vcd.find("#12"), std::string::npos);
+    EXPECT_THROW(pic18::write_vcd(out, 100'000, {&e}, {&a}, 10, 10), std::invalid_argument);
+}
+
 // The bench's signal names reach the board's nets: servo lines and foot
 // sensors on the multiplexer's inputs, AN0 at the pin, pins shared with the
 // PWM table's recorders.
@@ -252,7 +327,26 @@ TEST(Bench, SignalsAreTheBoardsNets) {
     EXPECT_GT(servo2.back().volts, 1.6); // on its way to +90 deg: 2.0 V
     EXPECT_DOUBLE_EQ(b.traces()[1].analog->samples().back().volts, 1.5);
     EXPECT_DOUBLE_EQ(b.traces()[2].analog->samples().front().volts, 1.5); // Y0: servo 0 at 0 deg
-    EXPECT_EQ(b.traces()[3].digital, &b.pwm(1));
-    EXPECT_EQ(b.pwm(1).edges().size(), 10u);
+    EXPECT_EQ(b.traces()[3].digital, &b.pwm(0, 1));
+    EXPECT_EQ(b.pwm(0, 1).edges().size(), 10u);
     EXPECT_FALSE(b.commanding());
+}
+
+// On the robot every unit has its own recorders, and "u5.RC1" is unit 5's
+// pin; the first unit's move is the slave board's.
+TEST(Bench, RobotSignalsAreTheirUnitsNets) {
+    ScopeOptions o = parse_options({"--board", "robot", "--trace", "u5.RC1,u2.servo0"});
+    o.firmware = FIRMWARE_DIR "/boards_pwm3.so";
+    Bench b(o);
+    b.run(500'000);
+    ASSERT_EQ(b.units(), 8);
+    EXPECT_EQ(b.traces()[0].digital, &b.pwm(5, 1));
+    EXPECT_NE(&b.pwm(5, 1), &b.pwm(4, 1));
+    EXPECT_EQ(b.pwm(7, 2).edges().size(), 6u);
+    EXPECT_EQ(b.traces()[1].analog->samples().front().volts, 1.5);
+    EXPECT_TRUE(b.commanding());
+    Move m = Bench::move_for(0);
+    EXPECT_EQ(m.position_deg, (std::array<int, 3>{30, -45, 20}));
+    EXPECT_EQ(m.ticks, 25);
+    EXPECT_EQ(Bench::move_for(7).position_deg, (std::array<int, 3>{-26, -3, -22}));
 }

@@ -6,6 +6,7 @@
 
 #include "pic18/sfr_map.h"
 #include "protocol.h"
+#include "recorder.h"
 #include "slave_pins.h"
 
 #include <gtest/gtest.h>
@@ -184,4 +185,120 @@ TEST(SlaveRig, WithoutTheLegFootForcesAreRefused) {
     EXPECT_THROW(rig.set_foot_forces(0, {1, 1, 1, 1}), std::logic_error);
     rig.run_for_ms(25);
     EXPECT_NEAR(rig.servo(1).commanded_deg(), 0, 0.1);
+}
+
+namespace {
+
+SlaveRigConfig units_of(const std::string &firmware, int units) {
+    SlaveRigConfig c;
+    c.firmware = firmware;
+    c.units = units;
+    return c;
+}
+
+// Cycles from each rising edge to the next.
+std::vector<uint64_t> periods(const EdgeRecorder &r) {
+    std::vector<uint64_t> out, rises;
+    for (const Edge &e : r.edges())
+        if (e.level)
+            rises.push_back(e.cycle);
+    for (std::size_t k = 1; k < rises.size(); ++k)
+        out.push_back(rises[k] - rises[k - 1]);
+    return out;
+}
+
+// Every unit's RC0..RC2 recorded from cycle 0.
+std::vector<std::unique_ptr<EdgeRecorder>> record_pwm(SlaveRig &rig) {
+    std::vector<std::unique_ptr<EdgeRecorder>> out;
+    for (int u = 0; u < rig.units(); ++u)
+        for (int i = 0; i < 3; ++i)
+            out.push_back(std::make_unique<EdgeRecorder>(rig.unit(u).mcu().pin("RC" + std::to_string(i)), ""));
+    return out;
+}
+
+} // namespace
+
+// Three units on one bus, SCU ids 0..2 on their jumpers: each answers the
+// packet addressed to it with its own identifier, none answers another's,
+// and a packet for an absent unit goes unanswered.
+TEST(SlaveRig, UnitsAnswerOnlyTheirOwnPackets) {
+    SlaveRig rig(units_of(fw("can_answer"), 3));
+    ASSERT_EQ(rig.units(), 3);
+    MasterStandin &m = rig.master();
+    for (int scu : {2, 0, 5, 1})
+        m.actuate(10'000, scu, ACT0_PWM_ON, {10 * scu, -scu, scu}, {scu, scu, scu});
+    rig.run_for_ms(5);
+    EXPECT_EQ(m.sent_frames(), 4);
+    ASSERT_EQ(m.sensor0().size(), 3u);
+    for (int scu = 0; scu < 3; ++scu) {
+        EXPECT_EQ(rig.unit(scu).scu_id(), scu);
+        EXPECT_EQ(rig.unit(scu).mcu().name(), "slave" + std::to_string(scu));
+        auto s = m.last_sensor0(scu);
+        ASSERT_TRUE(s) << "unit " << scu;
+        EXPECT_EQ(s->position_deg, (std::array<int, 3>{10 * scu, -scu, scu})) << "unit " << scu;
+        EXPECT_EQ(s->current, (std::array<int, 3>{scu, scu, scu})) << "unit " << scu;
+    }
+    EXPECT_FALSE(m.last_sensor0(5));
+    EXPECT_EQ(m.unexpected_frames(), 0);
+    EXPECT_EQ(rig.system().mcus().size(), 3u);
+}
+
+// The slave firmware on three units, each told to drive its servos: every
+// unit's three channels rise exactly every 200 000 Tcy (20 ms), and the
+// units' servos each follow their own unit's pulses.
+TEST(SlaveRig, EveryUnitsPwmPeriodIsExact) {
+    SlaveRig rig(units_of(SLAVE_FIRMWARE, 3));
+    auto rec = record_pwm(rig);
+    for (int scu = 0; scu < 3; ++scu)
+        rig.master().actuate(200'000, scu, ACT0_PWM_ON, {-60 + 60 * scu, 0, 0});
+    rig.run_for_ms(400);
+    for (std::size_t k = 0; k < rec.size(); ++k) {
+        std::vector<uint64_t> p_all = periods(*rec[k]);
+        ASSERT_GE(p_all.size(), 18u) << "unit " << k / 3 << " channel " << k % 3;
+        for (uint64_t p : p_all)
+            EXPECT_EQ(p, 200'000u) << "unit " << k / 3 << " channel " << k % 3;
+    }
+    for (int u = 0; u < 3; ++u)
+        EXPECT_NEAR(rig.unit(u).servo(0).commanded_deg(), -60 + 60 * u, 1.0) << "unit " << u;
+}
+
+// Two rigs of three units built alike give the same edges on every unit
+// and the same sensor packets at the same cycles.
+TEST(SlaveRig, SeveralUnitsAreDeterministic) {
+    auto run = [](std::vector<std::vector<Edge>> &edges, std::vector<uint64_t> &answers) {
+        SlaveRig rig(units_of(SLAVE_FIRMWARE, 3));
+        auto rec = record_pwm(rig);
+        for (uint64_t t = 200'000; t < 3'000'000; t += 200'000)
+            for (int scu = 0; scu < rig.units(); ++scu)
+                rig.master().actuate(t, scu, ACT0_PWM_ON | LOCOMOTION_CONTROL, {10 * scu, -10, 5});
+        rig.run_for_ms(300);
+        for (const auto &r : rec)
+            edges.push_back(r->edges());
+        for (const SensorPacket0 &s : rig.master().sensor0())
+            answers.push_back(s.cycle * 8 + static_cast<uint64_t>(s.scu));
+
+    };
+    std::vector<std::vector<Edge>> a, b;
+    std::vector<uint64_t> sa, sb;
+    run(a, sa);
+    run(b, sb);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a[k].size(), b[k].size()) << k;
+        for (std::size_t e = 0; e < a[k].size(); ++e)
+            ASSERT_TRUE(a[k][e].cycle == b[k][e].cycle && a[k][e].level == b[k][e].level) << k << " edge " << e;
+    }
+    EXPECT_GE(sa.size(), 3u * 10u);
+    EXPECT_EQ(sa, sb);
+}
+
+TEST(SlaveRig, UnitCountsOutsideTheBusAreRefused) {
+    SlaveRigConfig c = wiring();
+    c.units = 0;
+    EXPECT_EQ(error_of<std::invalid_argument>(c), "slave rig: 0 units, wanted 1..8");
+    c.units = 9;
+    EXPECT_EQ(error_of<std::invalid_argument>(c), "slave rig: 9 units, wanted 1..8");
+    c.units = 3;
+    c.scu_id = 6;
+    EXPECT_EQ(error_of<std::invalid_argument>(c), "slave rig: 3 units from SCU id 6 go past SCU id 7");
 }
