@@ -10,23 +10,23 @@ namespace scope {
 
 namespace {
 
-double parse_number(const std::string &v, char **end) {
+// NaN unless the whole text is a number.
+double parse_number(const std::string &v) {
     errno = 0;
-    double d = std::strtod(v.c_str(), end);
-    return v.empty() || **end || errno ? std::nan("") : d;
+    char *end = nullptr;
+    double d = std::strtod(v.c_str(), &end);
+    return v.empty() || *end || errno ? std::nan("") : d;
 }
 
 double parse_seconds(const std::string &v) {
-    char *end = nullptr;
-    double d = parse_number(v, &end);
+    double d = parse_number(v);
     if (!(d > 0) || d > 3600)
         throw UsageError("--seconds wants a number of seconds > 0 and at most 3600, not '" + v + "'");
     return d;
 }
 
 double parse_instant(const std::string &option, const std::string &v) {
-    char *end = nullptr;
-    double d = parse_number(v, &end);
+    double d = parse_number(v);
     if (!(d >= 0) || d > 3600)
         throw UsageError(option + " wants a number of seconds >= 0 and at most 3600, not '" + v + "'");
     return d;
@@ -197,7 +197,8 @@ ScopeOptions parse_options(const std::vector<std::string> &args) {
 
 const char *usage_text() {
     return R"(usage: scope [--board NAME] [--seconds S] [--from S] [--to S] [--vcd FILE]
-             [--png FILE] [--trace SIGNALS] [--firmware FILE] [--scu N] [--no-spin-ff]
+             [--png FILE] [--trace SIGNALS] [--firmware FILE] [--scu N]
+             [--no-spin-ff]
 
 Runs a board for S seconds of simulated time, records the signals, prints the
 period and pulse width of each PWM channel (RC0..RC2: servos 0..2), and writes
