@@ -67,6 +67,8 @@ scope_test(window_bad_number ${scope_error} 2 "--to wants a number of seconds >=
 if(TARGET slave)
   scope_test(slave_default_board ${scope_check} slave ${scope})
   scope_test(robot ${scope_check} robot ${scope})
+  # Seven more units on the bus move none of unit 0's edges, through calibration into the move.
+  scope_test(robot_unit0 ${scope_check} robot-unit0 ${scope} 3.2)
   # Through calibration into the move: CAN traffic, the leg's loads, the cubic.
   scope_test(slave_deterministic ${scope_check} deterministic ${scope} ${PROJECT_BINARY_DIR}/firmware/slave.so
              slave 3.2)
@@ -74,5 +76,5 @@ if(TARGET slave)
   scope_test(robot_deterministic ${scope_check} deterministic ${scope} ${PROJECT_BINARY_DIR}/firmware/slave.so
              robot 3.2)
   set_tests_properties(cli_scope_slave_default_board cli_scope_slave_deterministic cli_scope_robot
-                       cli_scope_robot_deterministic PROPERTIES LABELS "cli;timing")
+                       cli_scope_robot_unit0 cli_scope_robot_deterministic PROPERTIES LABELS "cli;timing")
 endif()

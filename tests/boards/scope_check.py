@@ -8,6 +8,7 @@
                             outputs (default: the silent board for 0.1 s)
   slave                     the slave firmware on the default board: 20 ms periods, 1-2 ms pulses
   robot                     the slave firmware on eight units: 8 x 3 channels at 20 ms, every unit answering
+  robot-unit0 SECONDS        unit 0 of the robot gives the lone slave board's table to the Tcy
   window FW                 --from/--to: the VCD spans the window only, the table the whole run"""
 import os
 import re
@@ -180,6 +181,16 @@ def robot(scope):
     print(out)
 
 
+def robot_unit0_is_the_slave_board(scope, seconds):
+    robot = rows(run([scope, "--board", "robot", "--seconds", seconds]))
+    slave = rows(run([scope, "--seconds", seconds]))
+    for ch in ("servo0", "servo1", "servo2"):
+        for kind in ("period", "width"):
+            if robot[(f"u0.{ch}", kind)] != slave[(ch, kind)]:
+                fail(f"u0.{ch} {kind} {robot[(f'u0.{ch}', kind)]} differs from the slave board's {slave[(ch, kind)]}")
+    print(f"ok: the robot's unit 0 matches the lone slave board over {seconds} s")
+
+
 def window(scope, fw):
     with tempfile.TemporaryDirectory() as tmp:
         vcd, png = os.path.join(tmp, "w.vcd"), os.path.join(tmp, "w.png")
@@ -204,7 +215,7 @@ def main():
     check, scope, args = sys.argv[1], sys.argv[2], sys.argv[3:]
     checks = {"help": help_lists_everything, "table": table_has_three_channels, "png": png_decodes,
               "vcd": vcd_declares, "deterministic": deterministic, "slave": slave_default_board, "robot": robot,
-              "window": window}
+              "robot-unit0": robot_unit0_is_the_slave_board, "window": window}
     if check not in checks:
         fail(f"unknown check {check}")
     checks[check](scope, *args)
