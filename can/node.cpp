@@ -68,17 +68,17 @@ void Node::retime(uint64_t bit_ns, uint64_t sample_ns, uint64_t sjw_ns, uint64_t
     }
 }
 
-// A request for a time still to come, made while an earlier one is pending,
-// is kept as later_: asked at wake_at_, the controller may have nothing due
-// (its next frame is for later), and must then be asked again at that time.
+// Requests for times still to come, made while an earlier one is pending,
+// are kept in later_: asked at wake_at_, the controller may have nothing due
+// (its next frame is for later) and must be asked again at each of them.
 void Node::request(uint64_t t) {
     if (wants_ && t > wake_at_) {
         if (t > sample_time())
-            later_ = std::min(later_, t);
+            later_.insert(t);
         return;
     }
     if (wants_ && wake_at_ > sample_time())
-        later_ = std::min(later_, wake_at_);
+        later_.insert(wake_at_);
     wake_at_ = t;
     wants_ = true;
 }
@@ -135,13 +135,14 @@ void Node::try_start(NodeHost &host) {
     if (!wants_at(sample_time()))
         return;
     std::optional<Frame> f = host.offer(id_, sample_time(), tx_babble_);
-    if (later_ <= sample_time())
-        later_ = kForever; // this ask answers it
+    later_.erase(later_.begin(), later_.upper_bound(sample_time())); // this ask answers them
     if (!f) {
-        // Nothing due now; a frame announced for later keeps the node waking.
-        wants_ = later_ != kForever;
-        wake_at_ = wants_ ? later_ : wake_at_;
-        later_ = kForever;
+        // Nothing due now; frames announced for later keep the node waking.
+        wants_ = !later_.empty();
+        if (wants_) {
+            wake_at_ = *later_.begin();
+            later_.erase(later_.begin());
+        }
         return;
     }
     tx_frame_ = *f;

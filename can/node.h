@@ -10,6 +10,7 @@
 #include "faults.h"
 
 #include <optional>
+#include <set>
 #include <vector>
 
 namespace can {
@@ -131,9 +132,9 @@ private:
 
     bool wants_ = false;
     uint64_t wake_at_ = 0;
-    // The earliest request later than wake_at_: a controller whose next
-    // frame is not due when asked at wake_at_ is asked again then.
-    uint64_t later_ = kForever;
+    // Requests later than wake_at_: a controller whose next frame is not
+    // due when asked at wake_at_ is asked again at each.
+    std::set<uint64_t> later_;
 
     // the frame in progress
     Decoder dec_;

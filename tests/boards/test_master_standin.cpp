@@ -98,14 +98,15 @@ TEST(MasterStandin, FramesGoInQueueOrderFromTheirCycle) {
 // absorbed into the earlier one it still had).
 TEST(MasterStandin, FramesQueuedAheadGoAtTheirCycles) {
     Bench b;
-    for (uint64_t cycle : {0, 20'000, 40'000})
+    for (uint64_t cycle : {0, 20'000, 40'000, 60'000, 80'000})
         b.master.actuate(cycle, 1, 0, {1, 1, 1});
     b.bus.advance_to(10'000'000);
-    ASSERT_EQ(b.peer.got.size(), 3u);
-    EXPECT_GT(b.peer.got[1].first, 2'000'000u);
-    EXPECT_LT(b.peer.got[1].first, 2'200'000u);
-    EXPECT_GT(b.peer.got[2].first, 4'000'000u);
-    EXPECT_EQ(b.master.sent_frames(), 3);
+    ASSERT_EQ(b.peer.got.size(), 5u) << "every frame queued ahead is sent (decisions C19)";
+    for (std::size_t i = 1; i < 5; ++i) {
+        EXPECT_GT(b.peer.got[i].first, i * 2'000'000u);
+        EXPECT_LT(b.peer.got[i].first, i * 2'000'000u + 200'000u);
+    }
+    EXPECT_EQ(b.master.sent_frames(), 5);
 }
 
 TEST(MasterStandin, DecodesSensorPackets) {

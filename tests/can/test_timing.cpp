@@ -226,3 +226,33 @@ TEST(CanTiming, CrcErrorAtOneReceiverMakesTheFrameRepeat) {
     EXPECT_EQ(bus.counters(2).rec, 0);
     EXPECT_EQ(bus.counters(0).tec, 7);
 }
+
+// A controller whose frames each have a due time, announced all at once and
+// never again (decisions C19): the node asks at every announced time, so
+// each frame starts at the same offset after its due time.
+TEST(CanTiming, FramesAnnouncedForLaterGoAtTheirTimes) {
+    struct Timed : TestNode {
+        uint64_t period = 100000;
+        std::optional<Frame> next_frame(uint64_t now) override {
+            if (queue.empty() || transmitted.size() * period > now)
+                return std::nullopt;
+            return queue.front();
+        }
+    };
+    for (bool fast : {true, false}) {
+        Bus bus(kBit);
+        bus.set_fast_path(fast);
+        Timed a;
+        TestNode b;
+        bus.attach(a);
+        bus.attach(b);
+        for (uint64_t t : {0, 300000, 200000, 100000, 400000}) {
+            a.queue.push_back(frame(0x100, {0x5A}));
+            bus.frame_ready(0, t);
+        }
+        bus.advance_to(1000000);
+        ASSERT_EQ(a.transmitted.size(), 5u) << (fast ? "fast path" : "bit by bit");
+        for (std::size_t i = 1; i < 5; ++i)
+            EXPECT_EQ(a.transmitted[i].first, a.transmitted[0].first + i * a.period) << i;
+    }
+}
