@@ -113,6 +113,69 @@ void print_bus(Bench &b, uint64_t end) {
                 static_cast<unsigned long long>(b.bus_figures().bits), load, static_cast<unsigned long long>(errors));
 }
 
+// The run in a few lines for a person: the worst of every channel and unit.
+struct InShort {
+    Spread period, width;
+    uint64_t worst_jitter = 0;
+    std::size_t channels = 0;
+};
+
+InShort pwm_in_short(const Bench &b) {
+    InShort r;
+    r.period.min = r.width.min = UINT64_MAX;
+    for (int u = 0; u < b.units(); ++u)
+        for (int i = 0; i < 3; ++i) {
+            PwmStats s = pwm_stats(b.pwm(u, i).initial(), b.pwm(u, i).edges());
+            if (!s.period.count)
+                continue;
+            ++r.channels;
+            r.period.min = std::min(r.period.min, s.period.min);
+            r.period.max = std::max(r.period.max, s.period.max);
+            r.width.min = std::min(r.width.min, s.width.min);
+            r.width.max = std::max(r.width.max, s.width.max);
+            r.worst_jitter = std::max(r.worst_jitter, s.period.jitter());
+        }
+    return r;
+}
+
+void print_pwm_in_short(const Bench &b, double us_per_cycle) {
+    InShort r = pwm_in_short(b);
+    std::printf("in short: %zu of %d PWM channels pulsing", r.channels, 3 * b.units());
+    if (r.channels)
+        std::printf(": periods %llu..%llu Tcy (worst jitter %llu Tcy), widths %.1f..%.1f us",
+                    static_cast<unsigned long long>(r.period.min), static_cast<unsigned long long>(r.period.max),
+                    static_cast<unsigned long long>(r.worst_jitter), static_cast<double>(r.width.min) * us_per_cycle,
+                    static_cast<double>(r.width.max) * us_per_cycle);
+    std::printf("\n");
+}
+
+void print_units_in_short(Bench &b) {
+    int answered = 0, calibrated = 0, deadline = 0, can_error = 0;
+    uint64_t lost = 0, high = 0, low = 0, latency = 0;
+    for (int u = 0; u < b.units(); ++u) {
+        pic18::SlaveUnit &unit = b.rig().unit(u);
+        if (auto s = b.rig().master().last_sensor0(unit.scu_id())) {
+            ++answered;
+            calibrated += (s->state & STATE_CALIBRATED) != 0;
+            deadline += (s->state & STATE_DEADLINE_ERROR) != 0;
+            can_error += (s->state & STATE_CAN_ERROR) != 0;
+        }
+        pic18::InterruptController &irq = unit.mcu().irq();
+        for (std::size_t i = 0; i < pic18::kIrqCount; ++i)
+            lost += irq.lost(static_cast<pic18::Irq>(i));
+        high = std::max(high, irq.stats(pic18::Vector::High).max_cycles);
+        low = std::max(low, irq.stats(pic18::Vector::Low).max_cycles);
+        for (pic18::Vector v : {pic18::Vector::High, pic18::Vector::Low})
+            latency = std::max(latency, irq.stats(v).worst_latency);
+    }
+    if (b.commanding())
+        std::printf("  units: %d of %d answered, %d calibrated, %d with deadlineError, %d with a CAN error\n", answered,
+                    b.units(), calibrated, deadline, can_error);
+    std::printf("  interrupts: %llu lost; longest high ISR %llu Tcy, low ISR %llu Tcy; worst latency %llu Tcy\n",
+                static_cast<unsigned long long>(lost), static_cast<unsigned long long>(high),
+                static_cast<unsigned long long>(low), static_cast<unsigned long long>(latency));
+}
+
 std::string title(const ScopeOptions &o, const Bench &b) {
     std::string t = "board " + o.board + ", ";
     t += b.units() == 1 ? "SCU " + std::to_string(o.scu) : std::to_string(b.units()) + " units";
@@ -175,6 +238,8 @@ int run(const ScopeOptions &o) {
         pic18::print_mcu_summary(std::cout, b.rig().unit(u).mcu(), end);
     std::cout.flush();
     write_outputs(b, o, vcd.get(), png.get(), w);
+    print_pwm_in_short(b, static_cast<double>(tcy_ps) * 1e-6);
+    print_units_in_short(b);
     std::printf("wall time %.3f s, real-time factor %.2f\n", wall_s, o.seconds / wall_s);
     return 0;
 }

@@ -177,6 +177,13 @@ def robot(scope):
     bus = re.search(r"^CAN bus: (\d+) frames, \d+ bits, bus load ([\d.]+)%; errors seen by the units 0$", out, re.M)
     if not bus or int(bus.group(1)) != 2 * 24 * 8 or not 1 < float(bus.group(2)) < 50:
         fail(f"bus figures:\n{out}")
+    if not re.search(r"^in short: 24 of 24 PWM channels pulsing: periods 200000\.\.200000 Tcy \(worst jitter 0 Tcy\)",
+                     out, re.M):
+        fail(f"no summary line of 24 exact channels:\n{out}")
+    if not re.search(r"^  units: 8 of 8 answered, 0 calibrated, 0 with deadlineError, 0 with a CAN error$", out, re.M):
+        fail(f"the units' summary line, wanted 8 answering and still calibrating at 0.5 s:\n{out}")
+    if not re.search(r"^  interrupts: 0 lost;", out, re.M):
+        fail(f"lost interrupts:\n{out}")
     print("ok: eight units, 3 channels each at 200000 Tcy, every unit answered")
     print(out)
 
