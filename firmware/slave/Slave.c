@@ -25,6 +25,12 @@ void main(void) {
         /* Stands for more user code: the overload configuration (F11). */
         delay(CONTROL_EXTRA_US);
 #endif
+#if defined(BALANCE_EXTRA_US)
+        /* Stands for a heavier balance controller: the overload comes and
+         * goes with the master's choice of controller (F20). */
+        if (actuators.controlType == BALANCE_CONTROL)
+            delay(BALANCE_EXTRA_US);
+#endif
         checkCan();
         LATBbits.LATB0 = 0;
     }

@@ -16,14 +16,16 @@ endforeach()
 # The main loop given CONTROL_EXTRA_US of nops on top of its work (Slave.c).
 slave_firmware(slave_extra15000 DEFINES CONTROL_EXTRA_US=15000)
 slave_firmware(slave_extra20000 DEFINES CONTROL_EXTRA_US=20000)
+# The same 20 ms only in passes of the balance controller (Slave.c).
+slave_firmware(slave_balance20000 DEFINES BALANCE_EXTRA_US=20000)
 
-set(slave_test_sources test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp test_can.cpp)
+set(slave_test_sources test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp test_can.cpp test_can_faults.cpp)
 add_executable(test_slave ${slave_test_sources})
 target_link_libraries(test_slave PRIVATE pic18boards GTest::gtest_main)
 target_compile_definitions(test_slave PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_options(test_slave PRIVATE -Wall -Wextra)
 add_dependencies(test_slave slave_nominal ${slave_step_variants} ${slave_settle_variants}
-  slave_extra15000 slave_extra20000)
+  slave_extra15000 slave_extra20000 slave_balance20000)
 # Two labels per test: names from gtest_add_tests, as tests/fil does.
 gtest_add_tests(TARGET test_slave SOURCES ${slave_test_sources} TEST_LIST slave_found)
 set_tests_properties(${slave_found} PROPERTIES LABELS "fil;timing")

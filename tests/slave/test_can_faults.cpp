@@ -1,0 +1,139 @@
+// The slave on a faulty CAN bus (docs/slave-firmware.md, "CAN faults",
+// F18-F20): what the slave's module and the master see, in simulated
+// cycles, and that the actuation side never depends on CAN.
+#include "slave_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+
+using namespace pic18;
+using namespace pic18::test;
+
+namespace {
+
+constexpr int kSlave = 0;                        // node numbers on the rig's bus (B8)
+constexpr uint64_t kBitTcy = 10;                 // 1 Mbit/s at 40 MHz
+constexpr uint64_t kRecoveryTcy = 128 * 11 * kBitTcy;
+const std::array<int, 3> kPose{30, -45, 20};
+// The master's polls: this far before a rise, so that the slave's answer
+// and what a fault does to it fall before the main loop's checkCan.
+constexpr uint64_t kPollLeadTcy = 15000;
+
+std::string ns_spec(SlaveRig &rig, uint64_t cycle) { return std::to_string(rig.mcu().can().to_ns(cycle)) + "ns"; }
+
+// The first cycle (to one bus bit) at which the slave's module was in each
+// error state, watched while the rig runs.
+struct StateWatch {
+    uint64_t passive = 0, bus_off = 0, active_again = 0;
+    void see(uint64_t cycle, const can::Counters &c) {
+        if (c.state == can::ErrorState::Passive && !passive)
+            passive = cycle;
+        if (c.state == can::ErrorState::BusOff && !bus_off)
+            bus_off = cycle;
+        if (c.state == can::ErrorState::Active && bus_off && !active_again)
+            active_again = cycle;
+    }
+};
+
+// A calibrated slave at kPose, the master polling once a period; the last
+// rise of servo 0's PWM is the periods' origin.
+struct FaultBench {
+    SlaveRig rig{rig_config("slave_nominal")};
+    PwmRecorders pwm{rig};
+    EdgeRecorder busy{rig.mcu().pin("RB" + std::to_string(PIN_BUSY_BIT)), "busy"};
+    uint64_t origin = 0;
+    int polls = 0;
+
+    FaultBench() {
+        rig.master().actuate(0, 0, kOpenLoop, {0, 0, 0});
+        rig.run_for_ms(kCalibratedMs);
+        rig.master().actuate(rig.now(), 0, kOpenLoop, kPose);
+        rig.run_for_ms(100);
+        origin = pulses(pwm[0]).back().rise;
+    }
+    uint64_t poll_cycle(int k) const { return origin + static_cast<uint64_t>(k) * kPeriodTcy - kPollLeadTcy; }
+    // Polls k = polls.. up to `until`, stepping one bus bit and calling `watch`.
+    void run_polling(uint64_t until, const std::function<void()> &watch = [] {}) {
+        while (rig.now() < until) {
+            if (rig.now() >= poll_cycle(polls + 1))
+                rig.master().actuate(rig.now(), 0, kOpenLoop, kPose, {0, 0, 0}), ++polls;
+            rig.run_until(rig.now() + kBitTcy);
+            watch();
+        }
+    }
+    // The poll k's actuation packet delivered: the cycle just after.
+    uint64_t run_to_delivery(int k) {
+        run_polling(poll_cycle(k) + kBitTcy);
+        int sent = rig.master().sent_frames();
+        while (rig.master().sent_frames() == sent)
+            rig.run_until(rig.now() + kBitTcy);
+        return rig.now();
+    }
+    // Sequence numbers: 0 the start, 1 the pose, then poll k's is k + 1 (B10).
+    const SensorPacket0 *answer(int k) {
+        for (const SensorPacket0 &s : rig.master().sensor0())
+            if (s.seq == k + 1 && s.cycle > origin)
+                return &s;
+        return nullptr;
+    }
+};
+
+// Every rise of every channel from `from` exactly one period after the last,
+// every width as before the fault.
+void expect_pwm_untouched(FaultBench &b, uint64_t from, uint64_t to) {
+    for (int i = 0; i < 3; ++i) {
+        std::vector<Pulse> p = pulses_from(b.pwm[i], from - 2 * kPeriodTcy);
+        ASSERT_GT(p.size(), (to - from) / kPeriodTcy) << "channel " << i;
+        for (std::size_t k = 1; k < p.size(); ++k) {
+            EXPECT_EQ(p[k].rise - p[k - 1].rise, kPeriodTcy) << "channel " << i << " pulse " << k;
+            EXPECT_EQ(p[k].width(), p[0].width()) << "channel " << i << " pulse " << k;
+        }
+    }
+}
+
+} // namespace
+
+// Noise on the slave's transceiver (its samples flipped, p = 0.1 a bit,
+// seeded) while it answers poll 5: every attempt fails with a bit error,
+// TEC climbs 8 an attempt through error-passive to bus-off; the noise ends
+// while the module is off the bus.  The module is back after exactly 128 x
+// 11 recessive bits (the bus is idle), checkCan had aborted the stale
+// answer meanwhile, the next answer carries STATE_CAN_ERROR, the one after
+// that no longer; PWM never notices.
+TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
+    FaultBench b;
+    uint64_t start = b.run_to_delivery(5);
+    b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, start) +
+                                           ":to=" + ns_spec(b.rig, start + 12000)));
+    StateWatch w;
+    b.run_polling(b.poll_cycle(9), [&] { w.see(b.rig.now(), b.rig.bus().counters(kSlave)); });
+
+    ASSERT_GT(w.passive, start);
+    ASSERT_GT(w.bus_off, w.passive);
+    ASSERT_GT(w.active_again, w.bus_off);
+    EXPECT_LT(w.bus_off, start + 12000) << "off the bus before the noise ends";
+    // 1408 recessive bits, counted once the master's error flag (up to 12
+    // dominant bits after the slave's last error) has ended.
+    EXPECT_GE(w.active_again - w.bus_off, kRecoveryTcy);
+    EXPECT_LE(w.active_again - w.bus_off, kRecoveryTcy + 12 * kBitTcy);
+    // checkCan (the end of the main loop's pass, RB0 falling) ran in bus-off.
+    std::vector<Pulse> passes = pulses_from(b.busy, w.bus_off - kPeriodTcy);
+    EXPECT_TRUE(std::any_of(passes.begin(), passes.end(),
+                            [&](const Pulse &p) { return p.fall > w.bus_off && p.fall < w.active_again; }));
+
+    ASSERT_NE(b.answer(4), nullptr);
+    EXPECT_EQ(b.answer(5), nullptr) << "aborted in bus-off, never sent";
+    const SensorPacket0 *next = b.answer(6), *later = b.answer(7);
+    ASSERT_NE(next, nullptr);
+    ASSERT_NE(later, nullptr);
+    EXPECT_GT(next->cycle, b.poll_cycle(6));
+    EXPECT_TRUE(next->state & STATE_CAN_ERROR);
+    EXPECT_FALSE(later->state & STATE_CAN_ERROR);
+    EXPECT_EQ(b.rig.master().unexpected_frames(), 0);
+    expect_pwm_untouched(b, start, b.rig.now());
+    RecordProperty("to_passive_tcy", std::to_string(w.passive - start));
+    RecordProperty("to_bus_off_tcy", std::to_string(w.bus_off - start));
+    RecordProperty("recovery_tcy", std::to_string(w.active_again - w.bus_off));
+}
