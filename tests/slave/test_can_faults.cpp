@@ -137,3 +137,66 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     RecordProperty("to_bus_off_tcy", std::to_string(w.bus_off - start));
     RecordProperty("recovery_tcy", std::to_string(w.active_again - w.bus_off));
 }
+
+namespace {
+
+// A third node that never has anything to send: the babble fault takes it
+// over (a broken unit's controller sending one frame back to back).
+struct QuietNode : can::Controller {
+    std::optional<can::Frame> next_frame(uint64_t) override { return std::nullopt; }
+};
+
+} // namespace
+
+// A node babbling identifier 0 for 100 ms: it wins every arbitration, so
+// the master's polls wait and no sensor packet comes; every frame is
+// acknowledged and no error counter moves, so checkCan sees nothing and the
+// answers after it carry no STATE_CAN_ERROR.  The master's backlog then
+// goes out back to back (the master's identifiers win over the answers):
+// the first three answers fill the three TX buffers, the fourth poll's is
+// dropped, the fifth's goes once a buffer is free.
+TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
+    FaultBench b;
+    QuietNode quiet;
+    int babbler = b.rig.bus().attach(quiet);
+    uint64_t start = b.origin + 2 * kPeriodTcy, end = start + 100 * kTcyPerMs;
+    b.rig.bus().add_fault(can::parse_fault("babble:node=" + std::to_string(babbler) +
+                                           ":id=0:data=0011223344556677:from=" + ns_spec(b.rig, start) +
+                                           ":to=" + ns_spec(b.rig, end)));
+    // Any counter going up is an error counted (the master's TEC comes down
+    // from its start, before the slave's module was on the bus).
+    std::array<can::Counters, 2> last{b.rig.bus().counters(kSlave), b.rig.bus().counters(b.rig.master().node())};
+    bool counted = false;
+    b.run_polling(end + 3 * kPeriodTcy, [&] {
+        for (int node : {kSlave, b.rig.master().node()}) {
+            const can::Counters &c = b.rig.bus().counters(node);
+            can::Counters &l = last[static_cast<std::size_t>(node)];
+            counted = counted || c.tec > l.tec || c.rec > l.rec;
+            l = c;
+        }
+    });
+
+    EXPECT_FALSE(counted) << "no error counted anywhere";
+    MasterStandin &m = b.rig.master();
+    EXPECT_GT(m.unexpected_frames(), 800) << "100 ms of 111-bit frames";
+    std::vector<SensorPacket0> during, after;
+    for (const SensorPacket0 &s : m.sensor0())
+        (s.cycle > start && s.cycle < end ? during : after).push_back(s);
+    EXPECT_TRUE(during.empty());
+    // Polls 3..7 were queued during the babble: 5 back to back at its end.
+    int answered = 0;
+    for (int k = 3; k <= 7; ++k)
+        answered += b.answer(k) != nullptr;
+    EXPECT_EQ(answered, 4);
+    EXPECT_EQ(b.answer(6), nullptr) << "the three TX buffers full";
+    const SensorPacket0 *first = b.answer(3);
+    ASSERT_NE(first, nullptr);
+    EXPECT_GT(first->cycle, end);
+    EXPECT_LT(first->cycle, end + kTcyPerMs);
+    for (int k = 3; k <= b.polls; ++k)
+        if (const SensorPacket0 *s = b.answer(k))
+            EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
+    expect_pwm_untouched(b, start, b.rig.now());
+    RecordProperty("babble_frames", std::to_string(m.unexpected_frames()));
+    RecordProperty("first_answer_after_tcy", std::to_string(first->cycle - end));
+}

@@ -77,3 +77,57 @@ TEST(SlaveDeadline, OverloadSetsDeadlineError) {
     EXPECT_TRUE(all_have_deadline_error(r.states, true));
     RecordProperty("extra20000_busy_tcy", std::to_string(r.best_busy) + ".." + std::to_string(r.worst_busy));
 }
+
+namespace {
+
+// Sensor packet 0 states received in (from, to), the answer's frame being
+// at most 2 000 Tcy after the state was read (lowISR's latency and 133 bits).
+constexpr uint64_t kAnswerTcy = 2000;
+std::vector<uint8_t> states_between(const MasterStandin &m, uint64_t from, uint64_t to) {
+    std::vector<uint8_t> out;
+    for (const SensorPacket0 &s : m.sensor0())
+        if (s.cycle > from + kAnswerTcy && s.cycle < to)
+            out.push_back(s.state);
+    return out;
+}
+
+} // namespace
+
+// BALANCE_EXTRA_US=20000 (F20): the 20 ms of extra work run only in passes
+// of the balance controller, so the master brings the overload and takes it
+// away.  Polled every 5 ms: deadlineError clear before, set from the end of
+// the first late pass, clear again from the end of the first pass after the
+// overload, which starts within one period of the last late pass's end.
+TEST(SlaveDeadline, DeadlineErrorFollowsAnOverloadThatComesAndGoes) {
+    SlaveRig rig(rig_config("slave_balance20000"));
+    EdgeRecorder busy(rig.mcu().pin("RB" + std::to_string(PIN_BUSY_BIT)), "busy");
+    constexpr uint8_t kLight = ACT0_PWM_ON | ACT0_FILTER_ON | LOCOMOTION_CONTROL;
+    MasterStandin &m = rig.master();
+    m.actuate(0, 0, kLight, {0, 0, 0});
+    rig.run_for_ms(kCalibratedMs);
+    uint64_t from = rig.now();
+    for (uint8_t control : {kLight, kBalance, kLight})
+        for (int k = 0; k < 30; ++k) {
+            m.actuate(rig.now(), 0, control, {0, 0, 0});
+            rig.run_for_ms(5);
+        }
+    std::vector<Pulse> passes = pulses_from(busy, from);
+    auto late = [](const Pulse &p) { return p.width() > kPeriodTcy; };
+    auto first_late = std::find_if(passes.begin(), passes.end(), late);
+    auto last_late = std::find_if(passes.rbegin(), passes.rend(), late);
+    ASSERT_NE(first_late, passes.end());
+    auto after = last_late.base();
+    ASSERT_NE(after, passes.end());
+    EXPECT_LE(after->rise - last_late->fall, kPeriodTcy);
+
+    std::vector<uint8_t> before = states_between(m, from, first_late->fall);
+    std::vector<uint8_t> during = states_between(m, first_late->fall, after->fall);
+    std::vector<uint8_t> cleared = states_between(m, after->fall, rig.now());
+    EXPECT_GE(before.size(), 20u);
+    EXPECT_GE(during.size(), 20u);
+    EXPECT_GE(cleared.size(), 20u);
+    EXPECT_TRUE(all_have_deadline_error(before, false));
+    EXPECT_TRUE(all_have_deadline_error(during, true));
+    EXPECT_TRUE(all_have_deadline_error(cleared, false));
+    RecordProperty("clear_after_overload_tcy", std::to_string(after->fall - last_late->fall));
+}
