@@ -20,8 +20,9 @@ bool receiveCanMessage(byte packet);
 /* Sensor packet `packet` (0 or 1) from the sensors' database. */
 void sendCanMessage(byte packet);
 /* COMSTAT's error-passive and bus-off bits into sensors.sysStatus.canError
- * (set while any is seen); a bus-off module is taken through configuration
- * mode back to normal, which restarts its 128 x 11 recessive-bit recovery. */
+ * (set while any is seen, cleared once a sensor packet 0 carried it and the
+ * module is error-active); in bus-off the pending TX buffers are aborted
+ * and the module recovers by itself after 128 x 11 recessive bits (F16). */
 void checkCan(void);
 
 #endif

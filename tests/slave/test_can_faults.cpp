@@ -3,10 +3,13 @@
 // cycles, and that the actuation side never depends on CAN.
 #include "slave_support.h"
 
+#include "pic18/sfr_map.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 
 using namespace pic18;
 using namespace pic18::test;
@@ -16,6 +19,7 @@ namespace {
 constexpr int kSlave = 0;                        // node numbers on the rig's bus (B8)
 constexpr uint64_t kBitTcy = 10;                 // 1 Mbit/s at 40 MHz
 constexpr uint64_t kRecoveryTcy = 128 * 11 * kBitTcy;
+constexpr uint64_t kNoiseTcy = 12000;            // 1.2 ms: past bus-off, ends before recovery
 const std::array<int, 3> kPose{30, -45, 20};
 // The master's polls: this far before a rise, so that the slave's answer
 // and what a fault does to it fall before the main loop's checkCan.
@@ -106,23 +110,26 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     FaultBench b;
     uint64_t start = b.run_to_delivery(5);
     b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, start) +
-                                           ":to=" + ns_spec(b.rig, start + 12000)));
+                                           ":to=" + ns_spec(b.rig, start + kNoiseTcy)));
     StateWatch w;
-    b.run_polling(b.poll_cycle(9), [&] { w.see(b.rig.now(), b.rig.bus().counters(kSlave)); });
+    std::optional<uint8_t> txb0con; // at the recovery: what checkCan's ABAT left
+    b.run_polling(b.poll_cycle(9), [&] {
+        w.see(b.rig.now(), b.rig.bus().counters(kSlave));
+        if (w.active_again && !txb0con)
+            txb0con = b.rig.mcu().bus().read(sfr::TXB0CON);
+    });
 
     ASSERT_GT(w.passive, start);
     ASSERT_GT(w.bus_off, w.passive);
     ASSERT_GT(w.active_again, w.bus_off);
-    EXPECT_LT(w.bus_off, start + 12000) << "off the bus before the noise ends";
-    // 1408 recessive bits, counted once the master's error flag (up to 12
-    // dominant bits after the slave's last error) has ended.
-    EXPECT_GE(w.active_again - w.bus_off, kRecoveryTcy);
-    EXPECT_LE(w.active_again - w.bus_off, kRecoveryTcy + 12 * kBitTcy);
+    EXPECT_LT(w.bus_off, start + kNoiseTcy) << "off the bus before the noise ends";
     // checkCan (the end of the main loop's pass, RB0 falling) ran in bus-off.
     std::vector<Pulse> passes = pulses_from(b.busy, w.bus_off - kPeriodTcy);
     EXPECT_TRUE(std::any_of(passes.begin(), passes.end(),
                             [&](const Pulse &p) { return p.fall > w.bus_off && p.fall < w.active_again; }));
 
+    ASSERT_TRUE(txb0con);
+    EXPECT_EQ(*txb0con & (1u << bits::TXB0CON::TXABT | 1u << bits::TXB0CON::TXREQ), 1u << bits::TXB0CON::TXABT);
     ASSERT_NE(b.answer(4), nullptr);
     EXPECT_EQ(b.answer(5), nullptr) << "aborted in bus-off, never sent";
     const SensorPacket0 *next = b.answer(6), *later = b.answer(7);
@@ -133,9 +140,10 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     EXPECT_FALSE(later->state & STATE_CAN_ERROR);
     EXPECT_EQ(b.rig.master().unexpected_frames(), 0);
     expect_pwm_untouched(b, start, b.rig.now());
-    RecordProperty("to_passive_tcy", std::to_string(w.passive - start));
-    RecordProperty("to_bus_off_tcy", std::to_string(w.bus_off - start));
-    RecordProperty("recovery_tcy", std::to_string(w.active_again - w.bus_off));
+    // The figures of docs/slave-firmware.md, "CAN faults" (seed 7).
+    EXPECT_EQ(w.passive - start, 3560u);
+    EXPECT_EQ(w.bus_off - start, 8390u);
+    EXPECT_EQ(w.active_again - w.bus_off, kRecoveryTcy) << "1408 recessive bits on an idle bus";
 }
 
 namespace {
@@ -197,6 +205,7 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
         if (const SensorPacket0 *s = b.answer(k))
             EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
     expect_pwm_untouched(b, start, b.rig.now());
-    RecordProperty("babble_frames", std::to_string(m.unexpected_frames()));
-    RecordProperty("first_answer_after_tcy", std::to_string(first->cycle - end));
+    // The figures of docs/slave-firmware.md, "CAN faults".
+    EXPECT_EQ(m.unexpected_frames(), 855);
+    EXPECT_EQ(first->cycle - end, 7594u);
 }

@@ -129,5 +129,5 @@ TEST(SlaveDeadline, DeadlineErrorFollowsAnOverloadThatComesAndGoes) {
     EXPECT_TRUE(all_have_deadline_error(before, false));
     EXPECT_TRUE(all_have_deadline_error(during, true));
     EXPECT_TRUE(all_have_deadline_error(cleared, false));
-    RecordProperty("clear_after_overload_tcy", std::to_string(after->fall - last_late->fall));
+    EXPECT_EQ(after->fall - last_late->fall, 164336u) << "docs/slave-firmware.md, CAN faults";
 }
