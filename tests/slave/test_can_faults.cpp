@@ -146,6 +146,39 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     EXPECT_EQ(w.active_again - w.bus_off, kRecoveryTcy) << "1408 recessive bits on an idle bus";
 }
 
+// Two bursts: the first leaves the slave error-passive (checkCan sets
+// canError) and its answer then goes; poll 6's answer is built with
+// STATE_CAN_ERROR, and the second burst takes the module bus-off before it
+// leaves, so checkCan aborts it.  The aborted answer had marked the bit
+// reported, yet the master still gets it: poll 7 comes before the next
+// checkCan can clear it, as it does whenever the master polls every period.
+TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
+    FaultBench b;
+    uint64_t first = b.run_to_delivery(5);
+    b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, first) +
+                                           ":to=" + ns_spec(b.rig, first + 4000)));
+    uint64_t second = b.run_to_delivery(6);
+    b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=8:node=0:from=" + ns_spec(b.rig, second) +
+                                           ":to=" + ns_spec(b.rig, second + kNoiseTcy)));
+    StateWatch w;
+    b.run_polling(b.poll_cycle(10), [&] { w.see(b.rig.now(), b.rig.bus().counters(kSlave)); });
+
+    ASSERT_GT(w.passive, first);
+    ASSERT_GT(w.bus_off, second);
+    std::vector<Pulse> passes = pulses_from(b.busy, w.bus_off - kPeriodTcy);
+    EXPECT_TRUE(std::any_of(passes.begin(), passes.end(),
+                            [&](const Pulse &p) { return p.fall > w.bus_off && p.fall < w.active_again; }))
+        << "checkCan ran in bus-off";
+    const SensorPacket0 *passive = b.answer(5), *next = b.answer(7), *later = b.answer(8);
+    ASSERT_NE(passive, nullptr);
+    EXPECT_FALSE(passive->state & STATE_CAN_ERROR) << "built before the errors";
+    EXPECT_EQ(b.answer(6), nullptr) << "aborted in bus-off";
+    ASSERT_NE(next, nullptr);
+    ASSERT_NE(later, nullptr);
+    EXPECT_TRUE(next->state & STATE_CAN_ERROR);
+    EXPECT_FALSE(later->state & STATE_CAN_ERROR);
+}
+
 namespace {
 
 // A third node that never has anything to send: the babble fault takes it
