@@ -242,3 +242,44 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     EXPECT_EQ(m.unexpected_frames(), 855);
     EXPECT_EQ(first->cycle - end, 7594u);
 }
+
+// The slave's bus wires cut for 100 ms: the master's polls get no ACK, it
+// climbs to error-passive and retries back to back; the slave sees nothing
+// and counts nothing, so it never reports STATE_CAN_ERROR.  Reconnected, it
+// waits 11 recessive bits, the retried poll goes through, and the backlog
+// is answered in full: the error-passive master waits 8 more bits after
+// each frame (suspend transmission), so the answers go in between.
+TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
+    FaultBench b;
+    uint64_t start = b.origin + 2 * kPeriodTcy, end = start + 100 * kTcyPerMs;
+    b.rig.bus().add_fault(can::parse_fault("disconnect:node=0:from=" + ns_spec(b.rig, start) +
+                                           ":to=" + ns_spec(b.rig, end)));
+    MasterStandin &m = b.rig.master();
+    int worst_master_tec = 0;
+    bool slave_counted = false;
+    b.run_polling(end + 3 * kPeriodTcy, [&] {
+        worst_master_tec = std::max(worst_master_tec, b.rig.bus().counters(m.node()).tec);
+        slave_counted = slave_counted || b.rig.bus().counters(kSlave) != can::Counters{};
+    });
+
+    EXPECT_FALSE(slave_counted);
+    EXPECT_GE(worst_master_tec, 128) << "error-passive";
+    EXPECT_LT(worst_master_tec, 256) << "ACK errors of a passive transmitter do not count";
+    for (const SensorPacket0 &s : m.sensor0())
+        EXPECT_FALSE(s.cycle > start && s.cycle < end) << "an answer while disconnected";
+    const SensorPacket0 *first = b.answer(3);
+    ASSERT_NE(first, nullptr);
+    EXPECT_GT(first->cycle, end);
+    EXPECT_LT(first->cycle, end + kTcyPerMs);
+    for (int k = 3; k <= b.polls; ++k)
+        if (const SensorPacket0 *s = b.answer(k))
+            EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
+    expect_pwm_untouched(b, start, b.rig.now());
+    int answered = 0;
+    for (int k = 3; k <= 7; ++k)
+        answered += b.answer(k) != nullptr;
+    // The figures of docs/slave-firmware.md, "CAN faults".
+    EXPECT_EQ(answered, 5) << "the passive master's suspend field lets the answers in between";
+    EXPECT_EQ(worst_master_tec, 132);
+    EXPECT_EQ(first->cycle - end, 5364u);
+}
