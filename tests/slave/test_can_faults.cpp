@@ -61,8 +61,10 @@ struct FaultBench {
     // Polls k = polls.. up to `until`, stepping one bus bit and calling `watch`.
     void run_polling(uint64_t until, const std::function<void()> &watch = [] {}) {
         while (rig.now() < until) {
-            if (rig.now() >= poll_cycle(polls + 1))
-                rig.master().actuate(rig.now(), 0, kOpenLoop, kPose, {0, 0, 0}), ++polls;
+            if (rig.now() >= poll_cycle(polls + 1)) {
+                rig.master().actuate(rig.now(), 0, kOpenLoop, kPose);
+                ++polls;
+            }
             rig.run_until(rig.now() + kBitTcy);
             watch();
         }
@@ -84,15 +86,17 @@ struct FaultBench {
     }
 };
 
-// Every rise of every channel from `from` exactly one period after the last,
-// every width as before the fault.
+// Every rise of every channel from two periods before `from` exactly one
+// period after the last, every width kPose's (F4: 9 960 + 56 x (angle + 90)).
 void expect_pwm_untouched(FaultBench &b, uint64_t from, uint64_t to) {
     for (int i = 0; i < 3; ++i) {
         std::vector<Pulse> p = pulses_from(b.pwm[i], from - 2 * kPeriodTcy);
+        const uint64_t width = 9960 + 56 * static_cast<uint64_t>(kPose[static_cast<std::size_t>(i)] + 90);
         ASSERT_GT(p.size(), (to - from) / kPeriodTcy) << "channel " << i;
+        EXPECT_EQ(p[0].width(), width) << "channel " << i;
         for (std::size_t k = 1; k < p.size(); ++k) {
             EXPECT_EQ(p[k].rise - p[k - 1].rise, kPeriodTcy) << "channel " << i << " pulse " << k;
-            EXPECT_EQ(p[k].width(), p[0].width()) << "channel " << i << " pulse " << k;
+            EXPECT_EQ(p[k].width(), width) << "channel " << i << " pulse " << k;
         }
     }
 }
