@@ -159,8 +159,9 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
 TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
     FaultBench b;
     uint64_t first = b.run_to_delivery(5);
+    constexpr uint64_t kToPassiveTcy = 4000; // seed 7: error-passive at 3 560, bus-off at 8 390
     b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, first) +
-                                           ":to=" + ns_spec(b.rig, first + 4000)));
+                                           ":to=" + ns_spec(b.rig, first + kToPassiveTcy)));
     uint64_t second = b.run_to_delivery(6);
     b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=8:node=0:from=" + ns_spec(b.rig, second) +
                                            ":to=" + ns_spec(b.rig, second + kNoiseTcy)));
