@@ -14,7 +14,8 @@
 
 static byte scu;
 static byte sequence[2];   /* of the last actuation packet 0 and 1, echoed */
-static bool errorReported; /* a sensor packet 0 has carried STATE_CAN_ERROR */
+static volatile bool errorQueued; /* a sensor packet 0 with STATE_CAN_ERROR waits to be sent */
+static bool errorReported;         /* ... and has gone out */
 
 byte scuAddress(void) { return (byte)((PORTA & PIN_SCU_ID_MASK) >> PIN_SCU_ID_SHIFT); }
 
@@ -99,7 +100,7 @@ static byte stateBits(void) {
     if (sensors.sysStatus.calibrated) s |= STATE_CALIBRATED;
     if (sensors.sysStatus.canError) {
         s |= STATE_CAN_ERROR;
-        errorReported = true;
+        errorQueued = true;
     }
     return s;
 }
@@ -136,20 +137,29 @@ void sendCanMessage(byte packet) {
     myCANSendMessage(&msg);
 }
 
-/* canError stays set until a sensor packet 0 has reported it and the
- * module is error-active again, so the master learns of a passing fault.
- * Bus-off: the module leaves it by itself after 128 x 11 recessive bits;
- * aborting what is pending keeps it from sending stale sensor packets then. */
+#define TXREQ_BIT 0x08
+
+static bool txPending(void) { return ((TXB0CON | TXB1CON | TXB2CON) & TXREQ_BIT) ? true : false; }
+
+/* canError stays set until a sensor packet 0 carrying it has gone out and
+ * the module is error-active again, so the master learns of a passing
+ * fault even if that packet was aborted (F21).  Bus-off: the module leaves
+ * it by itself after 128 x 11 recessive bits; aborting what is pending
+ * keeps it from sending stale sensor packets then. */
 void checkCan(void) {
     byte status = COMSTAT;
+    if (status & COMSTAT_TXBO) {
+        CANCONbits.ABAT = 1;
+        CANCONbits.ABAT = 0;
+        errorQueued = false;
+    } else if (errorQueued && !txPending()) {
+        errorQueued = false;
+        errorReported = true;
+    }
     if (status & (COMSTAT_TXBO | COMSTAT_TXBP | COMSTAT_RXBP)) {
         sensors.sysStatus.canError = true;
     } else if (errorReported) {
         sensors.sysStatus.canError = false;
         errorReported = false;
-    }
-    if (status & COMSTAT_TXBO) {
-        CANCONbits.ABAT = 1;
-        CANCONbits.ABAT = 0;
     }
 }

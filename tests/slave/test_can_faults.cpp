@@ -239,9 +239,11 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     ASSERT_NE(first, nullptr);
     EXPECT_GT(first->cycle, end);
     EXPECT_LT(first->cycle, end + kTcyPerMs);
-    for (int k = 3; k <= b.polls; ++k)
-        if (const SensorPacket0 *s = b.answer(k))
+    for (int k = 3; k <= b.polls; ++k) {
+        if (const SensorPacket0 *s = b.answer(k)) {
             EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
+        }
+    }
     expect_pwm_untouched(b, start, b.rig.now());
     // The figures of docs/slave-firmware.md, "CAN faults".
     EXPECT_EQ(m.unexpected_frames(), 855);
@@ -276,9 +278,11 @@ TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
     ASSERT_NE(first, nullptr);
     EXPECT_GT(first->cycle, end);
     EXPECT_LT(first->cycle, end + kTcyPerMs);
-    for (int k = 3; k <= b.polls; ++k)
-        if (const SensorPacket0 *s = b.answer(k))
+    for (int k = 3; k <= b.polls; ++k) {
+        if (const SensorPacket0 *s = b.answer(k)) {
             EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
+        }
+    }
     expect_pwm_untouched(b, start, b.rig.now());
     int answered = 0;
     for (int k = 3; k <= 7; ++k)

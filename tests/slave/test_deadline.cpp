@@ -129,5 +129,5 @@ TEST(SlaveDeadline, DeadlineErrorFollowsAnOverloadThatComesAndGoes) {
     EXPECT_TRUE(all_have_deadline_error(before, false));
     EXPECT_TRUE(all_have_deadline_error(during, true));
     EXPECT_TRUE(all_have_deadline_error(cleared, false));
-    EXPECT_EQ(after->fall - last_late->fall, 164336u) << "docs/slave-firmware.md, CAN faults";
+    EXPECT_EQ(after->fall - last_late->fall, 164335u) << "docs/slave-firmware.md, CAN faults";
 }
