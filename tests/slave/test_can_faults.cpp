@@ -1,5 +1,5 @@
 // The slave on a faulty CAN bus (docs/slave-firmware.md, "CAN faults",
-// F18-F20): what the slave's module and the master see, in simulated
+// F18-F21): what the slave's module and the master see, in simulated
 // cycles, and that the actuation side never depends on CAN.
 #include "slave_support.h"
 
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <functional>
 #include <optional>
+#include <set>
 
 using namespace pic18;
 using namespace pic18::test;
@@ -49,6 +50,7 @@ struct FaultBench {
     EdgeRecorder busy{rig.mcu().pin("RB" + std::to_string(PIN_BUSY_BIT)), "busy"};
     uint64_t origin = 0;
     int polls = 0;
+    std::set<int> skipped; // polls the master leaves out
 
     FaultBench() {
         rig.master().actuate(0, 0, kOpenLoop, {0, 0, 0});
@@ -62,7 +64,8 @@ struct FaultBench {
     void run_polling(uint64_t until, const std::function<void()> &watch = [] {}) {
         while (rig.now() < until) {
             if (rig.now() >= poll_cycle(polls + 1)) {
-                rig.master().actuate(rig.now(), 0, kOpenLoop, kPose);
+                if (!skipped.count(polls + 1))
+                    rig.master().actuate(rig.now(), 0, kOpenLoop, kPose);
                 ++polls;
             }
             rig.run_until(rig.now() + kBitTcy);
@@ -153,9 +156,8 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
 // Two bursts: the first leaves the slave error-passive (checkCan sets
 // canError) and its answer then goes; poll 6's answer is built with
 // STATE_CAN_ERROR, and the second burst takes the module bus-off before it
-// leaves, so checkCan aborts it.  The aborted answer had marked the bit
-// reported, yet the master still gets it: poll 7 comes before the next
-// checkCan can clear it, as it does whenever the master polls every period.
+// leaves, so checkCan aborts it.  The bit counts as reported only once a
+// packet carrying it has gone out (F21), so poll 7's answer carries it.
 TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
     FaultBench b;
     uint64_t first = b.run_to_delivery(5);
@@ -180,6 +182,30 @@ TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
     EXPECT_EQ(b.answer(6), nullptr) << "aborted in bus-off";
     ASSERT_NE(next, nullptr);
     ASSERT_NE(later, nullptr);
+    EXPECT_TRUE(next->state & STATE_CAN_ERROR);
+    EXPECT_FALSE(later->state & STATE_CAN_ERROR);
+}
+
+// F21 with a master that skips the poll after the abort: checkCan runs on a
+// healthy bus in the period without an answer, and keeps canError, since no
+// packet carrying it has gone out; poll 8's answer carries it.
+TEST(SlaveCanFaults, CanErrorWaitsForAnAnswerThatGoesOut) {
+    FaultBench b;
+    uint64_t first = b.run_to_delivery(5);
+    b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, first) +
+                                           ":to=" + ns_spec(b.rig, first + 4000)));
+    uint64_t second = b.run_to_delivery(6);
+    b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=8:node=0:from=" + ns_spec(b.rig, second) +
+                                           ":to=" + ns_spec(b.rig, second + kNoiseTcy)));
+    b.skipped = {7};
+    b.run_polling(b.poll_cycle(11));
+
+    EXPECT_EQ(b.answer(6), nullptr) << "aborted in bus-off";
+    // The skipped poll takes no sequence number: poll 8 answers as 7.
+    const SensorPacket0 *next = b.answer(7), *later = b.answer(8);
+    ASSERT_NE(next, nullptr);
+    ASSERT_NE(later, nullptr);
+    EXPECT_GT(next->cycle, b.poll_cycle(8));
     EXPECT_TRUE(next->state & STATE_CAN_ERROR);
     EXPECT_FALSE(later->state & STATE_CAN_ERROR);
 }
