@@ -104,6 +104,20 @@ void expect_pwm_untouched(FaultBench &b, uint64_t from, uint64_t to) {
     }
 }
 
+// After a fault the slave's module never counted (babble, disconnection):
+// the first answer within 1 ms of its end, no answer with STATE_CAN_ERROR,
+// PWM untouched throughout.
+void expect_silent_fault_passed(FaultBench &b, const SensorPacket0 &first, uint64_t start, uint64_t end) {
+    EXPECT_GT(first.cycle, end);
+    EXPECT_LT(first.cycle, end + kTcyPerMs);
+    for (int k = 3; k <= b.polls; ++k) {
+        if (const SensorPacket0 *s = b.answer(k)) {
+            EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
+        }
+    }
+    expect_pwm_untouched(b, start, b.rig.now());
+}
+
 } // namespace
 
 // Noise on the slave's transceiver (its samples flipped, p = 0.1 a bit,
@@ -263,14 +277,7 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     EXPECT_EQ(b.answer(6), nullptr) << "the three TX buffers full";
     const SensorPacket0 *first = b.answer(3);
     ASSERT_NE(first, nullptr);
-    EXPECT_GT(first->cycle, end);
-    EXPECT_LT(first->cycle, end + kTcyPerMs);
-    for (int k = 3; k <= b.polls; ++k) {
-        if (const SensorPacket0 *s = b.answer(k)) {
-            EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
-        }
-    }
-    expect_pwm_untouched(b, start, b.rig.now());
+    expect_silent_fault_passed(b, *first, start, end);
     // The figures of docs/slave-firmware.md, "CAN faults".
     EXPECT_EQ(m.unexpected_frames(), 855);
     EXPECT_EQ(first->cycle - end, 7594u);
@@ -302,14 +309,7 @@ TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
         EXPECT_FALSE(s.cycle > start && s.cycle < end) << "an answer while disconnected";
     const SensorPacket0 *first = b.answer(3);
     ASSERT_NE(first, nullptr);
-    EXPECT_GT(first->cycle, end);
-    EXPECT_LT(first->cycle, end + kTcyPerMs);
-    for (int k = 3; k <= b.polls; ++k) {
-        if (const SensorPacket0 *s = b.answer(k)) {
-            EXPECT_FALSE(s->state & STATE_CAN_ERROR) << "poll " << k;
-        }
-    }
-    expect_pwm_untouched(b, start, b.rig.now());
+    expect_silent_fault_passed(b, *first, start, end);
     int answered = 0;
     for (int k = 3; k <= 7; ++k)
         answered += b.answer(k) != nullptr;
