@@ -1,0 +1,11 @@
+/* float divide. */
+#include "kernel.h"
+
+volatile float a = 3.14159f, b = 2.71828f, r;
+
+void main(void)
+{
+    BEGIN();
+    r = a / b;
+    END();
+}
