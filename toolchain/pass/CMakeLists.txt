@@ -13,6 +13,7 @@ add_library(Pic18Pass MODULE
   SfrLowering.cpp
   SpinLoops.cpp
   WaitLoops.cpp
+  Widths.cpp
 )
 target_include_directories(Pic18Pass SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
 target_include_directories(Pic18Pass PRIVATE ${PIC18_FWRT_DIR})

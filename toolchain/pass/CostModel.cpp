@@ -2,6 +2,7 @@
 
 #include "Patterns.h"
 #include "Runtime.h"
+#include "Widths.h"
 
 #include "llvm/Analysis/ValueTracking.h"
 #include "llvm/IR/Constants.h"
@@ -9,7 +10,9 @@
 #include "llvm/IR/GetElementPtrTypeIterator.h"
 #include "llvm/IR/Instructions.h"
 #include "llvm/IR/IntrinsicInst.h"
+#include "llvm/Support/Format.h"
 #include "llvm/Support/MathExtras.h"
+#include "llvm/Support/raw_ostream.h"
 
 using namespace llvm;
 
@@ -41,7 +44,10 @@ uint64_t constantArg(const CallBase &Call, unsigned Index) {
 // Where a load or store goes, which decides its instructions: access-bank
 // MOVF/MOVWF, TBLRD for const data (XC8 keeps it in program memory), or an
 // FSR for anything reached through a pointer or a variable index.
-enum class Memory { Rom, Global, Local, Pointer };
+// A pointer variable (a phi, an argument, a loaded pointer) is another
+// matter than an object indexed by a variable: SDCC makes it a 3-byte generic
+// pointer and calls a library routine for each access.
+enum class Memory { Rom, Global, Local, Indexed, Pointer };
 
 Memory classify(const Value *Ptr, const DataLayout &DL) {
     APInt Offset(DL.getIndexTypeSizeInBits(Ptr->getType()), 0);
@@ -50,8 +56,10 @@ Memory classify(const Value *Ptr, const DataLayout &DL) {
         return GV->isConstant() ? Memory::Rom : Memory::Global;
     if (isa<AllocaInst>(Base))
         return Memory::Local;
-    auto *GV = dyn_cast<GlobalVariable>(getUnderlyingObject(Ptr));
-    return GV && GV->isConstant() ? Memory::Rom : Memory::Pointer;
+    const Value *Object = getUnderlyingObject(Ptr);
+    if (auto *GV = dyn_cast<GlobalVariable>(Object); GV && GV->isConstant())
+        return Memory::Rom;
+    return isa<GlobalVariable>(Object) || isa<AllocaInst>(Object) ? Memory::Indexed : Memory::Pointer;
 }
 
 } // namespace
@@ -76,6 +84,27 @@ uint64_t CostModel::width(StringRef Op, Type *Ty, Growth G) const {
     return lanes(Ty) * Table.byWidth(Op, scalarBits(Ty), G);
 }
 
+// An integer operation at the width a PIC18 compiler would compute it.
+uint64_t CostModel::width(StringRef Op, const Instruction &I, Growth G) const {
+    return lanes(I.getType()) * Table.byWidth(Op, resultBits(I), G);
+}
+
+unsigned CostModel::resultBits(const Instruction &I) const {
+    unsigned Bits = scalarBits(I.getType());
+    if (!Narrow || !I.getType()->isIntOrIntVectorTy())
+        return Bits;
+    return std::min(Bits, Narrow->ofResult(I));
+}
+
+unsigned CostModel::operandBits(const Value &V) const {
+    unsigned Bits = scalarBits(V.getType());
+    if (!Narrow || !V.getType()->isIntOrIntVectorTy())
+        return Bits;
+    return std::min(Bits, Narrow->ofOperand(V));
+}
+
+static uint64_t bytesOf(unsigned Bits) { return (Bits + 7) / 8; }
+
 Cost CostModel::of(const Instruction &I) const {
     if (I.hasMetadata(GlueKind))
         return {};
@@ -88,18 +117,18 @@ uint64_t CostModel::plain(const Instruction &I) const {
     Type *Ty = I.getType();
     switch (I.getOpcode()) {
     case Instruction::Add:
-    case Instruction::Sub: return width("add", Ty);
+    case Instruction::Sub: return width("add", I);
     case Instruction::And:
     case Instruction::Or:
     case Instruction::Xor: return logic(cast<BinaryOperator>(I));
     case Instruction::Shl:
     case Instruction::LShr:
     case Instruction::AShr: return shift(cast<BinaryOperator>(I));
-    case Instruction::Mul: return width("mul", Ty, Growth::Quadratic);
+    case Instruction::Mul: return width("mul", I, Growth::Quadratic);
     case Instruction::UDiv:
-    case Instruction::SDiv: return width("div", Ty, Growth::Quadratic);
+    case Instruction::SDiv: return width("div", I, Growth::Quadratic);
     case Instruction::URem:
-    case Instruction::SRem: return width("rem", Ty, Growth::Quadratic);
+    case Instruction::SRem: return width("rem", I, Growth::Quadratic);
     case Instruction::FAdd:
     case Instruction::FSub: return lanes(Ty) * get("float.add");
     case Instruction::FMul: return lanes(Ty) * get("float.mul");
@@ -114,7 +143,7 @@ uint64_t CostModel::plain(const Instruction &I) const {
     case Instruction::UIToFP: return lanes(Ty) * get("float.itof");
     case Instruction::ZExt: return extend(I, "ext.zero");
     case Instruction::SExt: return extend(I, "ext.sign");
-    case Instruction::Select: return get("br.cond") + picBytes(Ty) * get("move.byte");
+    case Instruction::Select: return get("br.cond") + selectBytes(I) * get("move.byte");
     case Instruction::GetElementPtr: return gep(I);
     case Instruction::Load: return ramRead(I);
     case Instruction::Store: return ramWrite(I);
@@ -129,7 +158,7 @@ uint64_t CostModel::plain(const Instruction &I) const {
 uint64_t CostModel::logic(const BinaryOperator &Op) const {
     if (isBitTest(Op) || singleBitUpdate(Op))
         return 0; // part of a BTFSx or of a BSF/BCF/BTG
-    return width("logic", Op.getType());
+    return width("logic", Op);
 }
 
 // The first read of a BSF/BCF/BTG carries the whole instruction; its other
@@ -138,17 +167,19 @@ Optional<uint64_t> CostModel::bitUpdate(const Instruction &I) const {
     const Instruction *Write = singleBitUpdate(I);
     if (!Write)
         return None;
-    return firstRead(*Write) == &I ? get("bit.rmw") : 0;
+    if (firstRead(*Write) != &I)
+        return 0;
+    return isFieldToggle(*Write) ? get("bit.field.toggle") : get("bit.rmw");
 }
 
 // A constant shift is unrolled: whole bytes move, the rest shifts one bit
 // position at a time; a variable shift loops over about half the width.
 uint64_t CostModel::shift(const BinaryOperator &Op) const {
     Type *Ty = Op.getType();
-    unsigned Bits = scalarBits(Ty);
+    unsigned Bits = resultBits(Op);
     if (auto *Amount = dyn_cast<ConstantInt>(Op.getOperand(1))) {
-        uint64_t N = std::min<uint64_t>(Amount->getZExtValue(), Bits);
-        uint64_t Moves = N >= 8 ? (Bits + 7) / 8 * get("move.byte") : 0;
+        uint64_t N = std::min<uint64_t>(Amount->getZExtValue(), scalarBits(Ty));
+        uint64_t Moves = N >= 8 ? bytesOf(Bits) * get("move.byte") : 0;
         return lanes(Ty) * (Table.byWidth("shift", Bits) * (N % 8) + Moves);
     }
     return lanes(Ty) * Table.byWidth("shift.var", Bits) * (Bits / 2);
@@ -159,15 +190,29 @@ uint64_t CostModel::compare(const Instruction &I) const {
     if (auto *And = dyn_cast<BinaryOperator>(Cmp.getOperand(0)); And && isBitTest(*And))
         return isBitTestOfRead(*And) ? 0 : get("bit.test");
     Type *Ty = Cmp.getOperand(0)->getType();
+    unsigned Bits = Ty->isIntOrIntVectorTy() ? resultBits(Cmp) : scalarBits(Ty);
+    uint64_t Lanes = lanes(Ty);
     auto *Rhs = dyn_cast<Constant>(Cmp.getOperand(1));
     if (Cmp.isEquality() && Rhs && Rhs->isNullValue())
-        return width("cmp.zero", Ty);
-    return width("cmp", Ty);
+        return Lanes * Table.byWidth("cmp.zero", Bits);
+    return Lanes * Table.byWidth("cmp", Bits);
 }
 
+// Only the added bytes that some user reads are materialised (CLRF/SETF);
+// a source computed narrower than its type has fewer bytes of its own.
 uint64_t CostModel::extend(const Instruction &I, StringRef Key) const {
-    uint64_t From = picBytes(I.getOperand(0)->getType()), To = picBytes(I.getType());
-    return To > From ? (To - From) * get(Key) : 0;
+    const Value *Source = I.getOperand(0);
+    unsigned FromBits = scalarBits(Source->getType());
+    if (auto *Op = dyn_cast<BinaryOperator>(Source))
+        FromBits = resultBits(*Op);
+    uint64_t Lanes = lanes(I.getType());
+    uint64_t From = bytesOf(FromBits), To = bytesOf(resultBits(I));
+    return To > From ? Lanes * (To - From) * get(Key) : 0;
+}
+
+uint64_t CostModel::selectBytes(const Instruction &I) const {
+    Type *Ty = I.getType();
+    return Ty->isIntOrIntVectorTy() ? lanes(Ty) * bytesOf(resultBits(I)) : picBytes(Ty);
 }
 
 // Constant indices fold into the address; each variable one is a 16-bit add
@@ -195,11 +240,24 @@ uint64_t CostModel::branch(const Instruction &I) const {
     return Br.getSuccessor(0) == I.getParent()->getNextNode() ? 0 : get("br");
 }
 
-// A compare chain: on average half the cases are tested before the match.
+// A jump table where SDCC's pic16 port builds one (SDCCicode.c
+// geniCodeJumpTable with its port costs: at most 85 entries, 4 bytes per
+// case of a compare chain against 3 per table entry + 3), else a compare
+// chain, which on average tests half the cases before the match.
 uint64_t CostModel::switchCost(const Instruction &I) const {
     const auto &SI = cast<SwitchInst>(I);
     uint64_t Cases = SI.getNumCases();
-    uint64_t Bytes = picBytes(SI.getCondition()->getType());
+    uint64_t Bytes = bytesOf(operandBits(*SI.getCondition()));
+    if (Cases > 0 && SI.getCondition()->getType()->getIntegerBitWidth() <= 64) {
+        APInt Min = SI.case_begin()->getCaseValue()->getValue(), Max = Min;
+        for (const auto &Case : SI.cases()) {
+            Min = APIntOps::smin(Min, Case.getCaseValue()->getValue());
+            Max = APIntOps::smax(Max, Case.getCaseValue()->getValue());
+        }
+        uint64_t Span = (Max - Min).getLimitedValue(UINT32_MAX) + 1;
+        if (Span <= 85 && 4 * Cases >= 3 * Span + 3)
+            return get("switch.table");
+    }
     return get("switch.base") + divideCeil(get("switch.case") * Bytes * (Cases ? Cases - 1 : 0), 2);
 }
 
@@ -225,21 +283,25 @@ uint64_t CostModel::ramRead(const Instruction &I) const {
     case Memory::Rom: return Bytes * get("load.rom");
     case Memory::Global: return Bytes * get("load.global") + get("bank.select");
     case Memory::Local: return Bytes * get("load.local");
-    case Memory::Pointer: return Bytes * get("load.ptr") + get("ptr.setup");
+    case Memory::Indexed: return Bytes * get("load.ptr") + get("ptr.setup");
+    case Memory::Pointer: return Bytes * get("load.ptr") + get("ptr.setup") + get("ptr.generic");
     }
     llvm_unreachable("memory class");
 }
 
 uint64_t CostModel::ramWrite(const Instruction &I) const {
-    if (inPlaceUpdate(I) || singleBitUpdate(I))
-        return 0; // the op wrote its result back (ADDWF f,F; BSF f,b)
     const auto &S = cast<StoreInst>(I);
+    if (singleBitUpdate(I))
+        return 0; // BSF f,b
+    if (inPlaceUpdate(I))
+        return picBytes(S.getValueOperand()->getType()) * get("inplace.write"); // ADDWF f,F
     const Value *V = S.getValueOperand();
     switch (classify(S.getPointerOperand(), DL)) {
     case Memory::Rom:
     case Memory::Global: return storedBytes(V, get("store.global")) + get("bank.select");
     case Memory::Local: return storedBytes(V, get("store.local"));
-    case Memory::Pointer: return storedBytes(V, get("store.ptr")) + get("ptr.setup");
+    case Memory::Indexed: return storedBytes(V, get("store.ptr")) + get("ptr.setup");
+    case Memory::Pointer: return storedBytes(V, get("store.ptr")) + get("ptr.setup") + get("ptr.generic");
     }
     llvm_unreachable("memory class");
 }
@@ -269,8 +331,10 @@ uint64_t CostModel::sfrRead(const CallBase &Call) const {
 }
 
 uint64_t CostModel::sfrWrite(const CallBase &Call) const {
-    if (inPlaceUpdate(Call) || singleBitUpdate(Call))
+    if (singleBitUpdate(Call))
         return 0;
+    if (inPlaceUpdate(Call))
+        return get("inplace.write");
     uint64_t Indirect = isa<ConstantInt>(Call.getArgOperand(0)) ? 0 : get("ptr.setup");
     return storedBytes(Call.getArgOperand(1), get("sfr.write")) + Indirect;
 }
@@ -311,8 +375,8 @@ Cost CostModel::intrinsic(const IntrinsicInst &II) const {
     case Intrinsic::smax:
     case Intrinsic::smin:
     case Intrinsic::umax:
-    case Intrinsic::umin: return {width("cmp", Ty) + get("br.cond") + picBytes(Ty) * get("move.byte")};
-    case Intrinsic::abs: return {width("cmp", Ty) + get("br.cond") + width("add", Ty)};
+    case Intrinsic::umin: return {width("cmp", II) + get("br.cond") + selectBytes(II) * get("move.byte")};
+    case Intrinsic::abs: return {width("cmp", II) + get("br.cond") + width("add", II)};
     case Intrinsic::fmuladd:
     case Intrinsic::fma: return {lanes(Ty) * (get("float.mul") + get("float.add"))};
     case Intrinsic::sadd_with_overflow:
@@ -388,6 +452,21 @@ bool CostModel::endsSegment(const Instruction &I) const {
     case CallKind::DynLoad:
     case CallKind::DynStore: return true;
     default: return isFirmwareCall(*Call);
+    }
+}
+
+} // namespace pic18
+
+namespace pic18 {
+
+void explainCosts(const Function &F, const CostModel &Costs, raw_ostream &OS) {
+    OS << "pic18 costs: " << F.getName() << "\n";
+    for (const BasicBlock &BB : F) {
+        OS << "  " << (BB.hasName() ? BB.getName() : "<block>") << ":\n";
+        for (const Instruction &I : BB) {
+            Cost C = Costs.of(I);
+            OS << "  " << format("%6llu", (unsigned long long)C.Fixed) << (C.Count ? "+n" : "  ") << I << "\n";
+        }
     }
 }
 

@@ -17,9 +17,12 @@ class Instruction;
 class IntrinsicInst;
 class Type;
 class Value;
+class raw_ostream;
 } // namespace llvm
 
 namespace pic18 {
+
+class Widths;
 
 // Fixed + Count * PerCount Tcy; Count is a run-time value (a _delay() argument
 // or a memcpy length) or null.
@@ -32,6 +35,10 @@ struct Cost {
 class CostModel {
 public:
     CostModel(const CostTable &Table, const llvm::DataLayout &DL) : Table(Table), DL(DL) {}
+
+    // The widths of the function whose instructions are costed next; without
+    // them every operation is charged at its IR type's width.
+    void useWidths(const Widths *W) { Narrow = W; }
 
     Cost of(const llvm::Instruction &I) const;
     // Charged once at function entry (interrupt prologues).
@@ -64,13 +71,22 @@ private:
     uint64_t sfrRead(const llvm::CallBase &Call) const;
     uint64_t sfrWrite(const llvm::CallBase &Call) const;
     uint64_t storedBytes(const llvm::Value *V, uint64_t StoreCost) const;
+    uint64_t selectBytes(const llvm::Instruction &I) const;
 
     uint64_t width(llvm::StringRef Op, llvm::Type *Ty, Growth G = Growth::Linear) const;
+    uint64_t width(llvm::StringRef Op, const llvm::Instruction &I, Growth G = Growth::Linear) const;
+    unsigned resultBits(const llvm::Instruction &I) const;
+    unsigned operandBits(const llvm::Value &V) const;
     uint64_t get(llvm::StringRef Key) const { return Table.get(Key); }
 
     const CostTable &Table;
     const llvm::DataLayout &DL;
+    const Widths *Narrow = nullptr;
 };
+
+// Every instruction of F with the Tcy it is charged, for pic18-cc
+// --explain-costs.
+void explainCosts(const llvm::Function &F, const CostModel &Costs, llvm::raw_ostream &OS);
 
 // Marks an instruction the pass created only to split or merge the bytes of
 // an SFR or pointer access: it stands for no PIC18 code and costs nothing.

@@ -98,10 +98,12 @@ bool updateTable(const Instruction &Write, uint8_t (&F)[256]) {
     return true;
 }
 
-bool isSingleBitWrite(const Instruction &Write) {
+enum class BitWrite { None, Set, Clear, Toggle };
+
+BitWrite classifyBitWrite(const Instruction &Write) {
     uint8_t F[256];
     if (!updateTable(Write, F))
-        return false;
+        return BitWrite::None;
     auto all = [&](auto Expected) {
         for (unsigned X = 0; X < 256; ++X)
             if (F[X] != uint8_t(Expected(X)))
@@ -109,10 +111,16 @@ bool isSingleBitWrite(const Instruction &Write) {
         return true;
     };
     uint8_t Set = F[0], Clear = uint8_t(~F[255]), Toggle = F[0];
-    return (isPowerOf2_32(Set) && all([&](unsigned X) { return X | Set; })) ||
-           (isPowerOf2_32(Clear) && all([&](unsigned X) { return X & ~Clear; })) ||
-           (isPowerOf2_32(Toggle) && all([&](unsigned X) { return X ^ Toggle; }));
+    if (isPowerOf2_32(Set) && all([&](unsigned X) { return X | Set; }))
+        return BitWrite::Set;
+    if (isPowerOf2_32(Clear) && all([&](unsigned X) { return X & ~Clear; }))
+        return BitWrite::Clear;
+    if (isPowerOf2_32(Toggle) && all([&](unsigned X) { return X ^ Toggle; }))
+        return BitWrite::Toggle;
+    return BitWrite::None;
 }
+
+bool isSingleBitWrite(const Instruction &Write) { return classifyBitWrite(Write) != BitWrite::None; }
 
 // Follows single uses up to the write they feed, in the same block.
 const Instruction *fedWrite(const Instruction &I) {
@@ -147,6 +155,15 @@ const Instruction *firstRead(const Instruction &Write) {
         if (Read->comesBefore(First))
             First = Read;
     return First;
+}
+
+bool isFieldToggle(const Instruction &Write) {
+    Access A;
+    if (!asAccess(Write, A) || !A.Stored || classifyBitWrite(Write) != BitWrite::Toggle)
+        return false;
+    auto *Op = dyn_cast<BinaryOperator>(A.Stored);
+    return !(Op && Op->getOpcode() == Instruction::Xor && isRead(Op->getOperand(0), A.Location) &&
+             isa<ConstantInt>(Op->getOperand(1)));
 }
 
 bool isBitTest(const BinaryOperator &And) {

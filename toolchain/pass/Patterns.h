@@ -31,6 +31,10 @@ const llvm::BinaryOperator *inPlaceUpdate(const llvm::Instruction &Write);
 const llvm::Instruction *singleBitUpdate(const llvm::Instruction &I);
 // The first read of that update, which carries its cost.
 const llvm::Instruction *firstRead(const llvm::Instruction &Write);
+// That update toggles its bit through more than one op: the code clang
+// makes of a bit-field toggle (b.f ^= 1, b.f = !b.f), which not every
+// compiler turns into one BTG.
+bool isFieldToggle(const llvm::Instruction &Write);
 
 // "x & (1 << k)" whose only users compare it with 0 for (in)equality.
 bool isBitTest(const llvm::BinaryOperator &And);

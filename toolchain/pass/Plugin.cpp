@@ -8,6 +8,7 @@
 #include "SfrLowering.h"
 #include "SpinLoops.h"
 #include "WaitLoops.h"
+#include "Widths.h"
 
 #include "llvm/IR/Module.h"
 #include "llvm/Passes/PassBuilder.h"
@@ -23,6 +24,8 @@ cl::opt<std::string> ProfileOption("pic18-profile", cl::init("xc8-pro"),
                                    cl::desc("PIC18 cost profile: a table in " PIC18_COST_DIR));
 cl::opt<std::string> OverlayOption("pic18-cost-table", cl::value_desc("file"),
                                    cl::desc("cost table entries that replace or extend the profile's"));
+cl::opt<bool> ExplainOption("pic18-explain-costs",
+                            cl::desc("print every instruction's cost in Tcy to standard error"));
 
 Expected<CostTable> loadCostTable() {
     Expected<CostTable> Table = CostTable::loadProfile(PIC18_COST_DIR, ProfileOption);
@@ -56,7 +59,12 @@ struct Pic18Pass : PassInfoMixin<Pic18Pass> {
         for (Function *F : Functions) {
             if (!Costs.overrideOf(*F)) { // a fixed-cost function's callers pay for it
                 separateWaitLoops(*F);
+                Widths W(*F);
+                Costs.useWidths(&W);
+                if (ExplainOption)
+                    explainCosts(*F, Costs, errs());
                 chargeCycles(*F, Costs, Rt, findSpinLoops(*F, Costs, Rt));
+                Costs.useWidths(nullptr);
             }
             removeCostOnlyCalls(*F);
         }

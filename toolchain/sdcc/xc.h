@@ -23,15 +23,18 @@
 
 /* XC8's _delay(n) waits exactly n Tcy.  SDCC has only the 10/100/1000-Tcy
  * loops of delay.h, so this waits n Tcy to within 10 Tcy plus the calls
- * (about 10 Tcy each); n must be a constant below 256 000. */
-#define _delay(n)                                                      \
-    do {                                                               \
-        if ((n) >= 1000UL)                                             \
-            delay1ktcy((unsigned char)((n) / 1000UL));                 \
-        if ((n) % 1000UL >= 100UL)                                     \
-            delay100tcy((unsigned char)(((n) % 1000UL) / 100UL));      \
-        if ((n) % 100UL >= 10UL)                                       \
-            delay10tcy((unsigned char)(((n) % 100UL) / 10UL));         \
+ * (about 10 Tcy each); n must be a constant below 256 000.  Conditional
+ * expressions, not if statements: SDCC folds them just the same, but warns
+ * "unreachable code" for each if whose constant condition is false. */
+#define _delay(n)                                                               \
+    do {                                                                        \
+        ((n) >= 1000UL ? delay1ktcy((unsigned char)((n) / 1000UL)) : (void)0);  \
+        ((n) % 1000UL >= 100UL                                                  \
+             ? delay100tcy((unsigned char)(((n) % 1000UL) / 100UL))             \
+             : (void)0);                                                        \
+        ((n) % 100UL >= 10UL                                                    \
+             ? delay10tcy((unsigned char)(((n) % 100UL) / 10UL))                \
+             : (void)0);                                                        \
     } while (0)
 #define __delay_us(x) _delay((unsigned long)((x) * (_XTAL_FREQ / 4000000.0)))
 #define __delay_ms(x) _delay((unsigned long)((x) * (_XTAL_FREQ / 4000.0)))
