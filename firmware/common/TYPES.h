@@ -7,7 +7,7 @@
 typedef enum { false = 0, true = 1 } bool;
 typedef unsigned char byte;          /* 8 bits */
 typedef unsigned short word;         /* 16 bits */
-#if defined(__XC8)
+#if defined(__XC8) || defined(__SDCC)
 typedef unsigned long dword;         /* 32 bits */
 typedef signed long sdword;          /* 32 bits, signed */
 #else

@@ -15,13 +15,55 @@
 #include "PIC2.h"
 #include "slave_pins.h"
 
+/* ---- 16-bit registers (F22) ----
+ * SDCC has no 16-bit SFRs (pic18-cc --hex) and would write such a pair low
+ * byte first.  With SFR16_BYTES, set for SDCC and a build define elsewhere,
+ * the timers and ADRES are accessed byte by byte, in the order XC8 and the
+ * simulator's pass use for the 16-bit names: the low byte read first
+ * (Timer1 in RD16 and Timer0 in 16-bit mode latch the high byte into TMRxH
+ * on that read), the high byte written first (TMRxH is a buffer that the
+ * TMRxL write loads).  Otherwise the 16-bit names, which XC8 compiles to
+ * fewer instructions (a 16-bit add is ADDWF + ADDWFC; bytes need the carry
+ * tested).
+ *
+ * TIMER16_ADD(TMRx, k): TMRx += k on the running timer; it counts on from
+ * the TMRxL read to the TMRxL write, TIMER16_RW_TCY under xc8-pro, which the
+ * reload constants add.  16-bit: TMRxH read 1, add 2, TMRxH write 1, TMRxL
+ * write 1.  Bytes: TMRxH read 1, low byte's add 1, high byte's add 1, carry
+ * compare 2 and add 1, TMRxH write 1, TMRxL write 1.  SDCC's code takes
+ * about 20 (On a real part, docs/slave-firmware.md). */
+#if defined(__SDCC) && !defined(SFR16_BYTES)
+#define SFR16_BYTES 1
+#endif
+#if defined(SFR16_BYTES)
+#define TIMER16_ADD(tmr, k)                                              \
+    do {                                                                 \
+        byte low_ = tmr##L;                                              \
+        byte high_ = tmr##H;                                             \
+        byte sum_ = (byte)(low_ + (byte)(k));                            \
+        tmr##H = (byte)(high_ + (byte)((word)(k) >> 8) + (sum_ < low_)); \
+        tmr##L = sum_;                                                   \
+    } while (0)
+#define TIMER16_RW_TCY 8
+/* The A/D result: ADRESL, then ADRESH. */
+static word adcResult(void) {
+    byte low = ADRESL;
+    return (word)(((word)ADRESH << 8) | low);
+}
+#define ADC_RESULT() adcResult()
+#else
+#define TIMER16_ADD(tmr, k) ((tmr) += (k))
+#define TIMER16_RW_TCY 5
+#define ADC_RESULT() ADRES
+#endif
+
 /* ---- timing (F1..F6) ---- */
 #define PWM_PERIOD_TCY (_XTAL_FREQ / 4 / 50)        /* 20 ms */
 #define TMR1_OVERFLOWS 4                            /* per period */
 #define TMR1_PERIOD_TCY (PWM_PERIOD_TCY / TMR1_OVERFLOWS)
 #define TMR1_OVERFLOW_MS (TMR1_PERIOD_TCY / (TCY_PER_US * 1000UL))
-/* Tcy from the TMR1L read to the TMR1L write of `TMR1 += ...`. */
-#define TMR1_RW_TCY 5
+/* Tcy from the TMR1L read to the TMR1L write of TIMER16_ADD (F22). */
+#define TMR1_RW_TCY TIMER16_RW_TCY
 #define TMR1_RELOAD ((word)(65536UL - TMR1_PERIOD_TCY + TMR1_RW_TCY))
 
 #define PWM_STEPS 180 /* duty 0..180: -90..+90 degrees */
@@ -44,8 +86,9 @@
 #define SENSE_START_TCY 25000  /* first conversion 2.5 ms after the rise */
 #define SENSE_SAMPLES 87       /* the last at 19.7 ms; 29 a servo */
 #define SAMPLES_PER_SERVO (SENSE_SAMPLES / N_SERVOS)
-/* TMR0L's write inhibits two increments (decisions R1). */
-#define TMR0_RW_TCY 5
+/* TIMER16_ADD's read-to-write Tcy (F22); then TMR0L's write inhibits two
+ * increments (decisions R1). */
+#define TMR0_RW_TCY TIMER16_RW_TCY
 #define TMR0_INHIBIT_TCY 2
 #define TMR0_RELOAD ((word)(65536UL - SENSE_PERIOD_TCY + TMR0_RW_TCY + TMR0_INHIBIT_TCY))
 #define TMR0_START ((word)(65536UL - SENSE_START_TCY))
@@ -270,7 +313,7 @@ static void sampleExtraSensors(void) {
         while (ADCON0bits.GO)
             ;
         PIR1bits.ADIF = 0;
-        forceRaw7[k] = (byte)(ADRES >> 3);
+        forceRaw7[k] = (byte)(ADC_RESULT() >> 3);
         sensors.special[k] = (byte)(forceRaw7[k] + forceOffset[k]);
     }
     selectInput(MUX_SERVO(0));
@@ -280,7 +323,7 @@ static void sampleExtraSensors(void) {
  * samples above the last minimum by the threshold count the drive
  * current's pulse.  Then the next servo (F7). */
 static void updateServoMeasures(void) {
-    word v = ADRES;
+    word v = ADC_RESULT();
     byte i = sampleServo;
     if (v < periodMin[i])
         periodMin[i] = v;
@@ -324,7 +367,7 @@ static void planFalls(byte latcHigh) {
         planLatc[n] &= (byte)~(1 << PIN_PWM_BIT(order[i]));
     }
     for (n++; n < FALL_EVENTS; n++) {
-        planAt[n] = PWM_STEPS + 1;
+        planAt[n] = (byte)(PWM_STEPS + 1);
         planLatc[n] = latcIdle;
     }
     eventAt = planAt[0];
@@ -339,7 +382,8 @@ static void startPulse(void) {
     TMR2 = 0;
     T2CON = ZONE_T2CON;
     T0CON = T0CON_STOPPED;
-    TMR0 = TMR0_START;
+    TMR0H = (byte)(TMR0_START >> 8);
+    TMR0L = (byte)TMR0_START;
     T0CON = T0CON_RUNNING;
     planFalls(latcNext);
     sampleCount = 0;
@@ -355,7 +399,7 @@ static void timer1Handler(void) {
         latcNext = high;
         startPulse();
     }
-    TMR1 += TMR1_RELOAD;
+    TIMER16_ADD(TMR1, TMR1_RELOAD);
     PIR1bits.TMR1IF = 0;
     overflow = (overflow == TMR1_OVERFLOWS - 1) ? 0 : (byte)(overflow + 1);
     overflowCount++;
@@ -420,7 +464,7 @@ static void timer0Handler(void) {
     if (++sampleCount == SENSE_SAMPLES)
         T0CON = T0CON_STOPPED;
     else
-        TMR0 += TMR0_RELOAD;
+        TIMER16_ADD(TMR0, TMR0_RELOAD);
 }
 
 void initPic(void) {
@@ -440,7 +484,8 @@ void initPic(void) {
     RCONbits.IPEN = 1;
     T0CON = T0CON_STOPPED;
     T2CON = 0;
-    TMR1 = (word)(65536UL - TMR1_PERIOD_TCY);
+    TMR1H = (byte)((65536UL - TMR1_PERIOD_TCY) >> 8);
+    TMR1L = (byte)(65536UL - TMR1_PERIOD_TCY);
     T1CON = 0x81; /* RD16, 1:1, Fosc/4, TMR1ON */
     IPR1bits.TMR1IP = 1;
     IPR1bits.TMR2IP = 1;
