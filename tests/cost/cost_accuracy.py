@@ -7,10 +7,16 @@ two RB0 writes (kernel.h).  Prints kernel | real | estimate | error, then the
 mean absolute and the worst error.
 
   cost_accuracy.py --pic18-cc CC --pic18sim SIM [--profile P] [--work DIR]
-                   [--check DOC] KERNEL.c...
+                   [--published] [--check DOC] KERNEL.c...
+
+--published: compare with the figure a kernel's comment gives for the
+profile ("published: xc8-pro 16 xc8-free 18", Tcy of the kernel's code
+without the closing BCF) instead of building it with SDCC; kernels without
+a figure for the profile are left out.
 
 --check DOC: exit 1 unless the mean and worst errors are within the limits
-that DOC states on a line "fidelity limits (PROFILE): mean M %, worst W %".
+that DOC states on a line "fidelity limits (PROFILE, SDCC): mean M %, worst
+W %" ("PROFILE, published" with --published).
 """
 
 import argparse
@@ -105,19 +111,34 @@ def real(args, kernel, work):
         return bracket(gpsim_edges(f.read()), f"{name} (gpsim)")
 
 
+PUBLISHED_RE = re.compile(r"published:((?:\s+[\w.-]+\s+[\d.]+)+)")
+
+
+def published(kernel, profile):
+    with open(kernel) as f:
+        m = PUBLISHED_RE.search(f.read())
+    figures = m[1].split() if m else []
+    table = dict(zip(figures[::2], figures[1::2]))
+    return float(table[profile]) if profile in table else None
+
+
 def measure(args, kernel):
     work = os.path.join(args.work, args.profile)
     os.makedirs(work, exist_ok=True)
+    if args.published:
+        # The published figure is the code alone; the interval has the BCF too.
+        return published(kernel, args.profile), estimate(args, kernel, work) - 1
     return real(args, kernel, work), estimate(args, kernel, work)
 
 
-def limits(doc, profile):
-    pattern = re.compile(rf"fidelity limits \({re.escape(profile)}\): mean ([\d.]+) %, worst ([\d.]+) %")
+def limits(doc, profile, published_mode):
+    kind = "published" if published_mode else "SDCC"
+    pattern = re.compile(rf"fidelity limits \({re.escape(profile)}, {kind}\): mean ([\d.]+) %, worst ([\d.]+) %")
     with open(doc) as f:
         for line in f:
             if m := pattern.search(line):
                 return float(m[1]), float(m[2])
-    raise Failure(f"{doc}: no line 'fidelity limits ({profile}): mean M %, worst W %'")
+    raise Failure(f"{doc}: no line 'fidelity limits ({profile}, {kind}): mean M %, worst W %'")
 
 
 def main():
@@ -126,24 +147,31 @@ def main():
     ap.add_argument("--pic18sim", required=True)
     ap.add_argument("--profile", default="sdcc")
     ap.add_argument("--work", default="cost-work")
+    ap.add_argument("--published", action="store_true")
     ap.add_argument("--check", metavar="DOC")
     ap.add_argument("kernels", nargs="+")
     args = ap.parse_args()
+    if args.published:
+        args.kernels = [k for k in args.kernels if published(k, args.profile) is not None]
+        if not args.kernels:
+            print(f"cost-accuracy: error: no kernel has a published figure for {args.profile}", file=sys.stderr)
+            return 1
     try:
-        bounds = limits(args.check, args.profile) if args.check else None
+        bounds = limits(args.check, args.profile, args.published) if args.check else None
         with concurrent.futures.ThreadPoolExecutor(os.cpu_count() or 1) as pool:
             results = list(pool.map(lambda k: measure(args, k), args.kernels))
     except Failure as e:
         print(f"cost-accuracy: error: {e}", file=sys.stderr)
         return 1
 
-    print(f"{'kernel':<16} {'real SDCC':>9} {'estimate':>9} {'error':>8}   (Tcy, profile {args.profile})")
+    truth_name = "published" if args.published else "real SDCC"
+    print(f"{'kernel':<16} {truth_name:>9} {'estimate':>9} {'error':>8}   (Tcy, profile {args.profile})")
     errors = []
     for kernel, (truth, guess) in zip(args.kernels, results):
         name = os.path.splitext(os.path.basename(kernel))[0]
         err = 100.0 * (guess - truth) / truth
         errors.append(abs(err))
-        print(f"{name:<16} {truth:>9} {guess:>9} {err:>+7.1f}%")
+        print(f"{name:<16} {truth:>9g} {guess:>9} {err:>+7.1f}%")
     mean, worst = sum(errors) / len(errors), max(errors)
     print(f"{len(errors)} kernels: mean absolute error {mean:.1f} %, worst {worst:.1f} %")
     if bounds:

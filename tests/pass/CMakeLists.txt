@@ -13,6 +13,8 @@ set(pass_ir_tests
   sfr-access.ll
   sfr-multibyte.ll
   spin-loops.ll
+  widths.ll
+  compiler-idioms.ll
 )
 foreach(test IN LISTS pass_ir_tests)
   add_test(NAME pass.${test}

@@ -117,7 +117,7 @@ uint64_t CostModel::plain(const Instruction &I) const {
     Type *Ty = I.getType();
     switch (I.getOpcode()) {
     case Instruction::Add:
-    case Instruction::Sub: return width("add", I);
+    case Instruction::Sub: return add(I);
     case Instruction::And:
     case Instruction::Or:
     case Instruction::Xor: return logic(cast<BinaryOperator>(I));
@@ -151,7 +151,8 @@ uint64_t CostModel::plain(const Instruction &I) const {
     case Instruction::Switch: return switchCost(I);
     case Instruction::IndirectBr: return get("br");
     case Instruction::Ret: return ret(I);
-    default: return 0; // casts, phis, allocas, aggregates: no PIC18 code of their own
+    case Instruction::PHI: return loopCarried(cast<PHINode>(I));
+    default: return 0; // casts, allocas, aggregates: no PIC18 code of their own
     }
 }
 
@@ -200,13 +201,43 @@ uint64_t CostModel::compare(const Instruction &I) const {
 
 // Only the added bytes that some user reads are materialised (CLRF/SETF);
 // a source computed narrower than its type has fewer bytes of its own.
+// A value carried around a loop: SDCC keeps it in one pseudo-register and
+// computes its next value in another, copying between them each iteration
+// (phi.byte per byte; XC8 updates in place, 0). Other phis are free.
+uint64_t CostModel::loopCarried(const PHINode &Phi) const {
+    if (!Narrow || !Narrow->isLoopHeader(*Phi.getParent()) || !Phi.getType()->isIntegerTy())
+        return 0;
+    return bytesOf(resultBits(Phi)) * get("phi.byte");
+}
+
+// The bytes below a constant's lowest non-zero byte pass through unchanged
+// (x += 256 is one ADDWF on the high byte).
+uint64_t CostModel::add(const Instruction &I) const {
+    unsigned Bits = resultBits(I);
+    uint64_t Bytes = bytesOf(Bits), Skipped = 0;
+    if (auto *C = dyn_cast<ConstantInt>(I.getOperand(1)); C && !C->isZero())
+        Skipped = std::min<uint64_t>(C->getValue().countTrailingZeros() / 8, Bytes - 1);
+    if (Skipped == 0)
+        return lanes(I.getType()) * Table.byWidth("add", Bits);
+    return lanes(I.getType()) * (Bytes - Skipped) * Table.byWidth("add", 8);
+}
+
+// Only the added bytes that some user computes with are materialised
+// (CLRF/SETF); a source computed narrower than its type has fewer bytes of
+// its own.
 uint64_t CostModel::extend(const Instruction &I, StringRef Key) const {
     const Value *Source = I.getOperand(0);
     unsigned FromBits = scalarBits(Source->getType());
     if (auto *Op = dyn_cast<BinaryOperator>(Source))
         FromBits = resultBits(*Op);
+    unsigned Used = 0;
+    for (const User *U : I.users()) {
+        auto *Op = dyn_cast<Instruction>(U);
+        bool Computes = Op && (isa<BinaryOperator>(Op) || isa<ICmpInst>(Op) || isa<SelectInst>(Op));
+        Used = std::max(Used, Computes ? resultBits(*Op) : resultBits(I));
+    }
     uint64_t Lanes = lanes(I.getType());
-    uint64_t From = bytesOf(FromBits), To = bytesOf(resultBits(I));
+    uint64_t From = bytesOf(FromBits), To = bytesOf(std::min(Used, resultBits(I)));
     return To > From ? Lanes * (To - From) * get(Key) : 0;
 }
 
@@ -242,8 +273,10 @@ uint64_t CostModel::branch(const Instruction &I) const {
 
 // A jump table where SDCC's pic16 port builds one (SDCCicode.c
 // geniCodeJumpTable with its port costs: at most 85 entries, 4 bytes per
-// case of a compare chain against 3 per table entry + 3), else a compare
-// chain, which on average tests half the cases before the match.
+// case of a compare chain against 3 per table entry + 3) and the profile's
+// compiler would (switch.table.cases: the fewest cases it dispatches through
+// a table), else a compare chain, which on average tests half the cases
+// before the match.
 uint64_t CostModel::switchCost(const Instruction &I) const {
     const auto &SI = cast<SwitchInst>(I);
     uint64_t Cases = SI.getNumCases();
@@ -255,7 +288,7 @@ uint64_t CostModel::switchCost(const Instruction &I) const {
             Max = APIntOps::smax(Max, Case.getCaseValue()->getValue());
         }
         uint64_t Span = (Max - Min).getLimitedValue(UINT32_MAX) + 1;
-        if (Span <= 85 && 4 * Cases >= 3 * Span + 3)
+        if (Cases >= get("switch.table.cases") && Span <= 85 && 4 * Cases >= 3 * Span + 3)
             return get("switch.table");
     }
     return get("switch.base") + divideCeil(get("switch.case") * Bytes * (Cases ? Cases - 1 : 0), 2);

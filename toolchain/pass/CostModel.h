@@ -15,6 +15,7 @@ class DataLayout;
 class Function;
 class Instruction;
 class IntrinsicInst;
+class PHINode;
 class Type;
 class Value;
 class raw_ostream;
@@ -57,6 +58,8 @@ private:
     llvm::Optional<uint64_t> library(llvm::StringRef Name) const;
     bool isFirmwareCall(const llvm::CallBase &Call) const;
 
+    uint64_t add(const llvm::Instruction &I) const;
+    uint64_t loopCarried(const llvm::PHINode &Phi) const;
     uint64_t logic(const llvm::BinaryOperator &Op) const;
     llvm::Optional<uint64_t> bitUpdate(const llvm::Instruction &I) const;
     uint64_t shift(const llvm::BinaryOperator &Op) const;

@@ -2,6 +2,7 @@
 
 #include "llvm/IR/BasicBlock.h"
 #include "llvm/IR/Instruction.h"
+#include "llvm/IR/Instructions.h"
 
 using namespace llvm;
 
@@ -10,6 +11,8 @@ namespace pic18 {
 std::vector<Segment> planSegments(BasicBlock &BB, const CostModel &Costs) {
     std::vector<Segment> Segments;
     Segment Current{&*BB.getFirstInsertionPt(), {}};
+    for (PHINode &Phi : BB.phis()) // charged where the block starts
+        Current.Charge.Fixed += Costs.of(Phi).Fixed;
     for (Instruction &I : make_range(BB.getFirstInsertionPt(), BB.end())) {
         Cost C = Costs.of(I);
         if (C.Count && &I != Current.Start) {

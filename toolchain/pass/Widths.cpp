@@ -85,8 +85,10 @@ unsigned Widths::ofResult(const Instruction &I) const {
     case Instruction::Or:
     case Instruction::Xor:
     case Instruction::Shl:
+    case Instruction::PHI:
         // The low k bits of the result need only the low k bits of the
-        // operands: k is what the users demand or what the value can hold.
+        // operands (a phi's are its inputs'): k is what the users demand or
+        // what the value can hold.
         return std::min({Bits, demanded(I), significant(I)});
     case Instruction::LShr:
     case Instruction::AShr: {

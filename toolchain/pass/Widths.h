@@ -32,6 +32,8 @@ public:
     unsigned ofResult(const llvm::Instruction &I) const;
     // Bits an operand V of I carries into I (compares, extensions, indices).
     unsigned ofOperand(const llvm::Value &V) const;
+    // BB is a loop's header: its phis carry values around the loop.
+    bool isLoopHeader(const llvm::BasicBlock &BB) const { return LI.isLoopHeader(&BB); }
 
 private:
     enum class Reading { Unsigned, Signed, Either };

@@ -1,4 +1,5 @@
-/* Switch over 8 dense cases on uint8_t, case 5 taken. */
+/* Switch over 8 dense cases on uint8_t, case 5 taken; the values follow no
+ * rule that clang could compute instead of switching. */
 #include "kernel.h"
 
 volatile uint8_t a = 5, r;
@@ -8,28 +9,28 @@ void main(void)
     BEGIN();
     switch (a) {
     case 0:
-        r = 1;
-        break;
-    case 1:
-        r = 4;
-        break;
-    case 2:
         r = 7;
         break;
+    case 1:
+        r = 2;
+        break;
+    case 2:
+        r = 9;
+        break;
     case 3:
-        r = 10;
+        r = 4;
         break;
     case 4:
-        r = 13;
+        r = 11;
         break;
     case 5:
-        r = 16;
+        r = 3;
         break;
     case 6:
-        r = 19;
+        r = 8;
         break;
     case 7:
-        r = 22;
+        r = 5;
         break;
     default:
         r = 0;
