@@ -17,21 +17,22 @@
 ; FREE: c"xc8-free\00"
 ; MEASURED: c"xc8-pro\00"
 
-; call 4 + 2 argument bytes * 2 (XC8) | 14 + 2 * 5 (SDCC) | 500 (measured)
+; call 4 + 2 argument bytes * 2 (XC8) | 7 + 2 * 9 (SDCC) | 500 (measured)
 ; PRO-LABEL:      define void @caller(
 ; PRO:            add i64 %pic18.cycles, 8
 ; SDCC-LABEL:     define void @caller(
-; SDCC:           add i64 %pic18.cycles, 24
+; SDCC:           add i64 %pic18.cycles, 25
 ; FREE-LABEL:     define void @caller(
 ; FREE:           add i64 %pic18.cycles, 8
 ; MEASURED-LABEL: define void @caller(
 ; MEASURED:       add i64 %pic18.cycles, 500
 
-; Global add in place: 1 + 1, + 1 for the MOVLB that xc8-free and sdcc charge.
+; Global add in place: 1 + 1, + 1 for the MOVLB that xc8-free and sdcc charge,
+; + 3 for sdcc's write back through a temporary (inplace.write).
 ; PRO-LABEL:      define void @slow(
 ; PRO:            add i64 %pic18.cycles, 2
 ; SDCC-LABEL:     define void @slow(
-; SDCC:           add i64 %pic18.cycles, 3
+; SDCC:           add i64 %pic18.cycles, 6
 ; FREE-LABEL:     define void @slow(
 ; FREE:           add i64 %pic18.cycles, 3
 ; MEASURED-LABEL: define void @slow(
