@@ -1,7 +1,8 @@
 ; The keys that tell compilers apart (docs/cost-model.md, "How IR maps to the
 ; table"), with an overlay giving each a distinct value over xc8-pro:
 ; ptr.generic 100, inplace.write 10, phi.byte 1000, bit.field.toggle 50,
-; switch.table 70, switch.table.cases 4.
+; switch.table 70, switch.table.cases 4, shift.nibble.8 3, shift.byte 40
+; (shift.8 2).
 ; RUN: %split-file %s %t
 ; RUN: %opt -passes=pic18 -pic18-cost-table=%t/idioms.cost -S %t/fw.ll | %FileCheck %s
 
@@ -12,6 +13,8 @@ phi.byte = 1000
 bit.field.toggle = 50
 switch.table = 70
 switch.table.cases = 4
+shift.nibble.8 = 3
+shift.byte = 40
 
 ;--- fw.ll
 target datalayout = "e-m:e-p270:32:32-p271:32:32-p272:64:64-i64:64-f80:128-n8:16:32:64-S128"
@@ -113,4 +116,32 @@ entry:
                               i8 200, label %done ]
 done:
   ret void
+}
+
+; Shifts by a constant: 2 positions 2 x 2; 4 by a nibble swap, 3 (not 8);
+; 6 as the swap and 2 positions, 3 + 4 (not 12); a whole byte, shift.byte
+; per byte of the 32-bit value, 4 x 40; ret.byte 1 or 4 each.
+; CHECK-LABEL: define i8 @shift2(
+; CHECK:       add i64 %pic18.cycles, 5
+define i8 @shift2(i8 %x) {
+  %y = shl i8 %x, 2
+  ret i8 %y
+}
+; CHECK-LABEL: define i8 @shift4(
+; CHECK:       add i64 %pic18.cycles, 4
+define i8 @shift4(i8 %x) {
+  %y = lshr i8 %x, 4
+  ret i8 %y
+}
+; CHECK-LABEL: define i8 @shift6(
+; CHECK:       add i64 %pic18.cycles, 8
+define i8 @shift6(i8 %x) {
+  %y = shl i8 %x, 6
+  ret i8 %y
+}
+; CHECK-LABEL: define i32 @shift8(
+; CHECK:       add i64 %pic18.cycles, 164
+define i32 @shift8(i32 %x) {
+  %y = shl i32 %x, 8
+  ret i32 %y
 }

@@ -173,15 +173,20 @@ Optional<uint64_t> CostModel::bitUpdate(const Instruction &I) const {
     return isFieldToggle(*Write) ? get("bit.field.toggle") : get("bit.rmw");
 }
 
-// A constant shift is unrolled: whole bytes move, the rest shifts one bit
-// position at a time; a variable shift loops over about half the width.
+// A constant shift is unrolled: whole bytes move (shift.byte each), the rest
+// shifts one bit position at a time, or from 3 positions on by a nibble swap
+// (shift.nibble) and the positions left; a variable shift loops over about
+// half the width.
 uint64_t CostModel::shift(const BinaryOperator &Op) const {
     Type *Ty = Op.getType();
     unsigned Bits = resultBits(Op);
     if (auto *Amount = dyn_cast<ConstantInt>(Op.getOperand(1))) {
         uint64_t N = std::min<uint64_t>(Amount->getZExtValue(), scalarBits(Ty));
-        uint64_t Moves = N >= 8 ? bytesOf(Bits) * get("move.byte") : 0;
-        return lanes(Ty) * (Table.byWidth("shift", Bits) * (N % 8) + Moves);
+        uint64_t P = N % 8, Step = Table.byWidth("shift", Bits), Positions = Step * P;
+        if (P >= 3) // SWAPF and a mask shift by 4; a rotate more or less for 3, 5, 6, 7
+            Positions = std::min(Positions, Table.byWidth("shift.nibble", Bits) + Step * (P > 4 ? P - 4 : 4 - P));
+        uint64_t Moves = N >= 8 ? bytesOf(Bits) * get("shift.byte") : 0;
+        return lanes(Ty) * (Positions + Moves);
     }
     return lanes(Ty) * Table.byWidth("shift.var", Bits) * (Bits / 2);
 }

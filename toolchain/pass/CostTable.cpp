@@ -15,6 +15,7 @@ namespace {
 constexpr const char *BaseKeys[] = {
     "add.8", "add.16", "add.32", "logic.8", "logic.16", "logic.32",
     "shift.8", "shift.16", "shift.32", "shift.var.8", "shift.var.16", "shift.var.32",
+    "shift.nibble.8", "shift.nibble.16", "shift.nibble.32", "shift.byte",
     "cmp.8", "cmp.16", "cmp.32", "cmp.zero.8", "cmp.zero.16", "cmp.zero.32",
     "mul.8", "mul.16", "mul.32", "div.8", "div.16", "div.32", "rem.8", "rem.16", "rem.32",
     "ext.zero", "ext.sign",
