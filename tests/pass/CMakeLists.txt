@@ -6,6 +6,7 @@ set(pass_ir_tests
   cost-segments.ll
   cost-values.ll
   driver.test
+  hex-driver.test
   dyn-access.ll
   entry-points.ll
   errors.ll
