@@ -173,6 +173,13 @@ def main():
         errors.append(abs(err))
         print(f"{name:<16} {truth:>9g} {guess:>9} {err:>+7.1f}%")
     mean, worst = sum(errors) / len(errors), max(errors)
+    # The empty kernel times the bracket alone: the two sides must agree on it
+    # exactly, or the harness, not the model, is off.
+    for kernel, (truth, guess) in zip(args.kernels, results):
+        if os.path.basename(kernel) == "empty.c" and truth != guess:
+            print(f"cost-accuracy: error: the empty kernel reads {truth} Tcy on the part and {guess} "
+                  f"in pic18sim: the pin bracket is not timed alike", file=sys.stderr)
+            return 1
     print(f"{len(errors)} kernels: mean absolute error {mean:.1f} %, worst {worst:.1f} %")
     if bounds:
         ok = mean <= bounds[0] and worst <= bounds[1]
