@@ -141,15 +141,20 @@ def limits(doc, profile, published_mode):
     raise Failure(f"{doc}: no line 'fidelity limits ({profile}, {kind}): mean M %, worst W %'")
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def tool_arguments(ap):
+    """The options cost_accuracy.py and cost_fit.py share."""
     ap.add_argument("--pic18-cc", required=True)
     ap.add_argument("--pic18sim", required=True)
     ap.add_argument("--profile", default="sdcc")
     ap.add_argument("--work", default="cost-work")
+    ap.add_argument("kernels", nargs="+")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    tool_arguments(ap)
     ap.add_argument("--published", action="store_true")
     ap.add_argument("--check", metavar="DOC")
-    ap.add_argument("kernels", nargs="+")
     args = ap.parse_args()
     if args.published:
         args.kernels = [k for k in args.kernels if published(k, args.profile) is not None]

@@ -123,15 +123,11 @@ def fit(start, floor, free, counts, constant, real, kernels):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--pic18-cc", required=True)
-    ap.add_argument("--pic18sim", required=True)
+    acc.tool_arguments(ap)
     ap.add_argument("--cost-dir", required=True)
-    ap.add_argument("--profile", default="sdcc")
-    ap.add_argument("--work", default="cost-work")
     ap.add_argument("--keys", help="comma-separated keys to fit (default: all used)")
     ap.add_argument("--holdout", action="store_true")
     ap.add_argument("--reuse", action="store_true")
-    ap.add_argument("kernels", nargs="+")
     args = ap.parse_args()
     start = profile_values(args.cost_dir, args.profile)
     floor = profile_values(args.cost_dir, "xc8-pro")
