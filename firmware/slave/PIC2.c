@@ -93,7 +93,8 @@ static word adcResult(void) {
 #define TMR0_RELOAD ((word)(65536UL - SENSE_PERIOD_TCY + TMR0_RW_TCY + TMR0_INHIBIT_TCY))
 #define TMR0_START ((word)(65536UL - SENSE_START_TCY))
 /* The pulse phase must end before the window: zone start, 182 steps, then
- * finalizeServoMeasures and the force sensors (~2 800 Tcy measured). */
+ * finalizeServoMeasures and the force sensors (~2 400 Tcy measured: servo 0
+ * selected again 22 422 Tcy after the rise). */
 #define PULSE_END_TCY 3000UL
 #if 48UL * (ZONE_PR2 + 1) + 182UL * PWM_STEP_TCY + PULSE_END_TCY > SENSE_START_TCY
 #error "PWM_STEP_TCY too long: the pulse phase would run into the sensing window"
@@ -199,8 +200,13 @@ void wait(word ms) {
     }
 }
 
-/* One loop turn: the body's nops plus about 5 Tcy of count and branch. */
-#define DELAY_LOOP_TCY 5
+/* One loop turn: the body's nops plus DELAY_LOOP_TCY of count and branch,
+ * so that a turn is TCY_PER_US.  Counted for xc8-pro with pic18-cc
+ * --explain-costs: us-- 2 (add.16), the branch back 2 (br.cond); the test
+ * of the decremented count against 0 is charged nothing (the pass charges
+ * it as cmp.zero.8; a 16-bit test is 1 more on XC8, so recount if that
+ * changes). */
+#define DELAY_LOOP_TCY 4
 void delay(word us) {
     while (us) {
         _delay(TCY_PER_US - DELAY_LOOP_TCY);

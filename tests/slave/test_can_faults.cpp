@@ -11,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <vector>
 
 using namespace pic18;
 using namespace pic18::test;
@@ -124,9 +125,9 @@ void expect_silent_fault_passed(FaultBench &b, const SensorPacket0 &first, uint6
 // seeded) while it answers poll 5: every attempt fails with a bit error,
 // TEC climbs 8 an attempt through error-passive to bus-off; the noise ends
 // while the module is off the bus.  The module is back after exactly 128 x
-// 11 recessive bits (the bus is idle), checkCan had aborted the stale
-// answer meanwhile, the next answer carries STATE_CAN_ERROR, the one after
-// that no longer; PWM never notices.
+// 11 recessive bits from the bus's last dominant bit, checkCan had aborted
+// the stale answer meanwhile, the next answer carries STATE_CAN_ERROR, the
+// one after that no longer; PWM never notices.
 TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     FaultBench b;
     uint64_t start = b.run_to_delivery(5);
@@ -134,10 +135,19 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
                                            ":to=" + ns_spec(b.rig, start + kNoiseTcy)));
     StateWatch w;
     std::optional<uint8_t> txb0con; // at the recovery: what checkCan's ABAT left
+    // The errors the master (receiving only) counts while the slave is off
+    // the bus: each is the start of its 6-bit active error flag.
+    const int master = b.rig.master().node();
+    int master_rec = b.rig.bus().counters(master).rec;
+    std::vector<uint64_t> master_errors;
     b.run_polling(b.poll_cycle(9), [&] {
         w.see(b.rig.now(), b.rig.bus().counters(kSlave));
         if (w.active_again && !txb0con)
             txb0con = b.rig.mcu().bus().read(sfr::TXB0CON);
+        int rec = b.rig.bus().counters(master).rec;
+        if (rec > master_rec && w.bus_off && !w.active_again)
+            master_errors.push_back(b.rig.now());
+        master_rec = rec;
     });
 
     ASSERT_GT(w.passive, start);
@@ -161,10 +171,31 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     EXPECT_FALSE(later->state & STATE_CAN_ERROR);
     EXPECT_EQ(b.rig.master().unexpected_frames(), 0);
     expect_pwm_untouched(b, start, b.rig.now());
+    // Recovery (rule 12, decisions C10): 128 runs of 11 recessive bits, a
+    // dominant bit restarting the current run, so the module is back
+    // exactly 128 x 11 bit times after the bus's last dominant bit: the
+    // bus-off bit, or, when the slave went bus-off inside its own frame,
+    // the end of the master's active error flag (6 dominant bits) for that
+    // frame, which the master finds broken by a stuff error at most 6
+    // recessive bits later (no run completes before it).  Then the bus is
+    // idle: the next poll is a period later.
+    ASSERT_LE(master_errors.size(), 1u) << "at most the master's flag, then an idle bus";
+    uint64_t last_dominant = w.bus_off;
+    if (!master_errors.empty()) {
+        EXPECT_LE(master_errors[0] - w.bus_off, 6 * kBitTcy) << "the stuff rule";
+        last_dominant = master_errors[0] + 6 * kBitTcy;
+    }
+    EXPECT_EQ(w.active_again - last_dominant, kRecoveryTcy) << "1408 recessive bits after the last dominant one";
     // The figures of docs/slave-firmware.md, "CAN faults" (seed 7).
-    EXPECT_EQ(w.passive - start, 3560u);
-    EXPECT_EQ(w.bus_off - start, 8390u);
-    EXPECT_EQ(w.active_again - w.bus_off, kRecoveryTcy) << "1408 recessive bits on an idle bus";
+    // Regression snapshots: where the seeded flips land in the answer's
+    // bits, which moves with the cycle the slave's lowISR queues it.
+    EXPECT_EQ(w.passive - start, 3260u);
+    EXPECT_EQ(w.bus_off - start, 7980u);
+    ASSERT_EQ(master_errors.size(), 1u) << "seed 7: bus-off inside the slave's frame";
+    EXPECT_EQ(master_errors[0] - w.bus_off, 6 * kBitTcy);
+    // Derived from those: 6 bits to the master's stuff error, its 6-bit
+    // flag, 128 x 11 recessive bits.
+    EXPECT_EQ(w.active_again - w.bus_off, (6 + 6) * kBitTcy + kRecoveryTcy); // 14 200
 }
 
 // Two bursts: the first leaves the slave error-passive (checkCan sets
@@ -175,7 +206,7 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
 TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
     FaultBench b;
     uint64_t first = b.run_to_delivery(5);
-    constexpr uint64_t kToPassiveTcy = 4000; // seed 7: error-passive at 3 560, bus-off at 8 390
+    constexpr uint64_t kToPassiveTcy = 4000; // seed 7: error-passive at 3 260, bus-off at 7 980
     b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, first) +
                                            ":to=" + ns_spec(b.rig, first + kToPassiveTcy)));
     uint64_t second = b.run_to_delivery(6);
@@ -238,9 +269,12 @@ struct QuietNode : can::Controller {
 // the master's polls wait and no sensor packet comes; every frame is
 // acknowledged and no error counter moves, so checkCan sees nothing and the
 // answers after it carry no STATE_CAN_ERROR.  The master's backlog then
-// goes out back to back (the master's identifiers win over the answers):
-// the first three answers fill the three TX buffers, the fourth poll's is
-// dropped, the fifth's goes once a buffer is free.
+// goes out back to back, one poll about every 1 220 Tcy, and its
+// identifiers win over the answers, so no answer goes before the last
+// poll: lowISR (about 1 050 Tcy) takes in each poll before the next one
+// arrives (no RXB0 overflow), the first three answers fill the three TX
+// buffers, and the fourth and fifth polls find them full: their answers
+// are dropped.
 TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     FaultBench b;
     QuietNode quiet;
@@ -273,14 +307,20 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     int answered = 0;
     for (int k = 3; k <= 7; ++k)
         answered += b.answer(k) != nullptr;
-    EXPECT_EQ(answered, 4);
+    EXPECT_EQ(answered, 3);
     EXPECT_EQ(b.answer(6), nullptr) << "the three TX buffers full";
+    EXPECT_EQ(b.answer(7), nullptr) << "the three TX buffers still full";
+    EXPECT_FALSE(b.rig.mcu().bus().read(sfr::COMSTAT) & (1u << bits::COMSTAT::RXB0OVFL))
+        << "every poll taken in: the answers were dropped, not the polls";
     const SensorPacket0 *first = b.answer(3);
     ASSERT_NE(first, nullptr);
     expect_silent_fault_passed(b, *first, start, end);
     // The figures of docs/slave-firmware.md, "CAN faults".
     EXPECT_EQ(m.unexpected_frames(), 855);
-    EXPECT_EQ(first->cycle - end, 7594u);
+    // Regression snapshot: the first answer ends after the babble's last
+    // frame, the five polls and its own frame, all bus time (lowISR queues
+    // each answer before the next poll ends).
+    EXPECT_EQ(first->cycle - end, 7592u);
 }
 
 // The slave's bus wires cut for 100 ms: the master's polls get no ACK, it
@@ -316,5 +356,8 @@ TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
     // The figures of docs/slave-firmware.md, "CAN faults".
     EXPECT_EQ(answered, 5) << "the passive master's suspend field lets the answers in between";
     EXPECT_EQ(worst_master_tec, 132);
-    EXPECT_EQ(first->cycle - end, 5364u);
+    // Regression snapshot: the retried poll 3, then poll 4 (lowISR queues
+    // poll 3's answer about 1 010 Tcy after its delivery, while poll 4 is on
+    // the bus), then the answer in the suspend field after poll 4.
+    EXPECT_EQ(first->cycle - end, 4062u);
 }
