@@ -202,11 +202,10 @@ void wait(word ms) {
 
 /* One loop turn: the body's nops plus DELAY_LOOP_TCY of count and branch,
  * so that a turn is TCY_PER_US.  Counted for xc8-pro with pic18-cc
- * --explain-costs: us-- 2 (add.16), the branch back 2 (br.cond); the test
- * of the decremented count against 0 is charged nothing (the pass charges
- * it as cmp.zero.8; a 16-bit test is 1 more on XC8, so recount if that
- * changes). */
-#define DELAY_LOOP_TCY 4
+ * --explain-costs: us-- 2 (add.16), the test of the count against 0 1
+ * (cmp.zero.16: MOVF sets Z, IORWF the high byte), the branch back 2
+ * (br.cond). */
+#define DELAY_LOOP_TCY 5
 void delay(word us) {
     while (us) {
         _delay(TCY_PER_US - DELAY_LOOP_TCY);

@@ -98,3 +98,19 @@ define i1 @narrow_compare(i8 %a, i8 %b) {
   %c = icmp ult i32 %x, %y
   ret i1 %c
 }
+
+; A compare is charged at its operands' width, not its i1 result's: a 16-bit
+; count tested against 0 is cmp.zero.16 1, a 32-bit compare of full-width
+; values cmp.32 4 (+ ret.byte 1 each).
+; CHECK-LABEL: define i1 @is_zero16(
+; CHECK:       add i64 %pic18.cycles, 2
+define i1 @is_zero16(i16 %x) {
+  %c = icmp eq i16 %x, 0
+  ret i1 %c
+}
+; CHECK-LABEL: define i1 @less32(
+; CHECK:       add i64 %pic18.cycles, 5
+define i1 @less32(i32 %a, i32 %b) {
+  %c = icmp ult i32 %a, %b
+  ret i1 %c
+}

@@ -189,13 +189,11 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
     // The figures of docs/slave-firmware.md, "CAN faults" (seed 7).
     // Regression snapshots: where the seeded flips land in the answer's
     // bits, which moves with the cycle the slave's lowISR queues it.
-    EXPECT_EQ(w.passive - start, 3260u);
-    EXPECT_EQ(w.bus_off - start, 7980u);
-    ASSERT_EQ(master_errors.size(), 1u) << "seed 7: bus-off inside the slave's frame";
-    EXPECT_EQ(master_errors[0] - w.bus_off, 6 * kBitTcy);
-    // Derived from those: 6 bits to the master's stuff error, its 6-bit
-    // flag, 128 x 11 recessive bits.
-    EXPECT_EQ(w.active_again - w.bus_off, (6 + 6) * kBitTcy + kRecoveryTcy); // 14 200
+    EXPECT_EQ(w.passive - start, 3110u);
+    EXPECT_EQ(w.bus_off - start, 7650u);
+    EXPECT_TRUE(master_errors.empty()) << "seed 7: bus-off with the bus otherwise idle";
+    // Derived from that: the bus-off bit is the last dominant one.
+    EXPECT_EQ(w.active_again - w.bus_off, kRecoveryTcy); // 14 080
 }
 
 // Two bursts: the first leaves the slave error-passive (checkCan sets
@@ -320,7 +318,7 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     // Regression snapshot: the first answer ends after the babble's last
     // frame, the five polls and its own frame, all bus time (lowISR queues
     // each answer before the next poll ends).
-    EXPECT_EQ(first->cycle - end, 7592u);
+    EXPECT_EQ(first->cycle - end, 7599u);
 }
 
 // The slave's bus wires cut for 100 ms: the master's polls get no ACK, it
@@ -359,5 +357,5 @@ TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
     // Regression snapshot: the retried poll 3, then poll 4 (lowISR queues
     // poll 3's answer about 1 010 Tcy after its delivery, while poll 4 is on
     // the bus), then the answer in the suspend field after poll 4.
-    EXPECT_EQ(first->cycle - end, 4062u);
+    EXPECT_EQ(first->cycle - end, 4069u);
 }

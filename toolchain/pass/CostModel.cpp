@@ -196,7 +196,10 @@ uint64_t CostModel::compare(const Instruction &I) const {
     if (auto *And = dyn_cast<BinaryOperator>(Cmp.getOperand(0)); And && isBitTest(*And))
         return isBitTestOfRead(*And) ? 0 : get("bit.test");
     Type *Ty = Cmp.getOperand(0)->getType();
-    unsigned Bits = Ty->isIntOrIntVectorTy() ? resultBits(Cmp) : scalarBits(Ty);
+    // The operands' width, not the i1 result's.
+    unsigned Bits = scalarBits(Ty);
+    if (Narrow && Ty->isIntOrIntVectorTy())
+        Bits = std::min(Bits, Narrow->ofResult(Cmp));
     uint64_t Lanes = lanes(Ty);
     auto *Rhs = dyn_cast<Constant>(Cmp.getOperand(1));
     if (Cmp.isEquality() && Rhs && Rhs->isNullValue())
