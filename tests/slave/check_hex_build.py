@@ -6,8 +6,9 @@ usage: check_hex_build.py PIC18_CC OUTPUT.hex [pic18-cc options and sources...]
 Runs `PIC18_CC --hex --size -o OUTPUT.hex ...` and fails (never skips: no
 SDCC is a failure too) unless it succeeds, its --size report puts program
 memory within the part's 32768 bytes and RAM within its 1536, the .hex is a
-well-formed Intel HEX file whose program bytes all lie below 0x8000, and the
-.cod (gpsim's symbols) and .map exist beside it.
+well-formed Intel HEX file whose program bytes all lie below 0x8000 and
+which carries Slave.c's configuration words, and the .cod (gpsim's symbols)
+and .map exist beside it.
 """
 import os
 import re
@@ -19,6 +20,11 @@ RAM_BYTES = 1536
 # Addresses outside program memory that a .hex may carry: the ID locations
 # (0x200000..7) and the configuration words (0x300000..0x30000D).
 EXTRA_RANGES = [(0x200000, 0x200008), (0x300000, 0x30000E)]
+# Slave.c's #pragma config OSC = HSPLL, WDT = OFF, LVP = OFF, as the
+# datasheet's configuration registers encode it: CONFIG1H OSCSEN (bit 5) 1
+# = switch-over off, FOSC2:0 110 = HS with the 4x PLL; CONFIG2H WDTPS2:0
+# 111 (reset value), WDTEN 0; CONFIG4L DEBUG 1 = off, LVP 0, STVREN 1.
+CONFIG_WORDS = {0x300001: 0x26, 0x300003: 0x0E, 0x300006: 0x81}
 
 
 def fail(message):
@@ -27,9 +33,9 @@ def fail(message):
 
 
 def hex_addresses(path):
-    """The byte addresses an Intel HEX file writes; checks every checksum."""
+    """The bytes an Intel HEX file writes, by address; checks every checksum."""
     base = 0
-    addresses = []
+    addresses = {}
     ended = False
     with open(path) as f:
         for number, line in enumerate(f, 1):
@@ -47,7 +53,7 @@ def hex_addresses(path):
                 fail(f"{path}:{number}: bad checksum")
             count, offset, kind, data = raw[0], raw[1] << 8 | raw[2], raw[3], raw[4:-1]
             if kind == 0x00:
-                addresses.extend(base + offset + i for i in range(count))
+                addresses.update((base + offset + i, data[i]) for i in range(count))
             elif kind == 0x01:
                 ended = True
             elif kind == 0x04:
@@ -105,6 +111,9 @@ def main():
     stray = [a for a in addresses if a >= 0x200000 and not any(lo <= a < hi for lo, hi in EXTRA_RANGES)]
     if stray:
         fail(f"{output} writes {stray[0]:#08x}, outside program memory, ID and configuration words")
+    for address, value in CONFIG_WORDS.items():
+        if addresses.get(address) != value:
+            fail(f"{output}: configuration byte {address:#08x} is {addresses.get(address)}, not {value:#04x}")
     if len(code) > used_program:
         fail(f"{output} holds {len(code)} program bytes, more than --size's {used_program}")
     print(f"check_hex_build: OK: program memory {used_program} of {PROGRAM_BYTES} bytes "
