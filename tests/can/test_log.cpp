@@ -72,7 +72,7 @@ TEST(CanLog, PythonCanReadsIt) {
         }
     }
     if (!found)
-        GTEST_SKIP() << "python-can is not installed (Debian python3-can)";
+        FAIL() << "python-can is not installed (Debian python3-can; scripts/install-deps installs it)";
     std::istringstream lines(out);
     std::string l1, l2, l3;
     std::getline(lines, l1);
@@ -87,7 +87,7 @@ TEST(CanLog, Log2ascConvertsIt) {
     int status = 0;
     run("command -v log2asc >/dev/null 2>&1", status);
     if (status != 0)
-        GTEST_SKIP() << "log2asc is not installed (Debian can-utils)";
+        FAIL() << "log2asc is not installed (Debian can-utils; scripts/install-deps installs it)";
     std::string path = ::testing::TempDir() + "can_asc.log", asc = ::testing::TempDir() + "can_asc.asc";
     write_log(path, 1000000000); // see CandumpWriter on log2asc and times under 1 s
     run("log2asc -I " + path + " -O " + asc + " can0", status);

@@ -134,10 +134,11 @@ def can_bus(sim, tx, rx):
         if tx_can["sent"] != 8 or rx_can["received"] == 0 or tx_can["state"] != "error-active":
             fail(f"per-MCU CAN figures {tx_can} {rx_can}")
         frames = candump_frames(log)
-        if frames is not None:
-            ids = [line.split()[1] for line in frames]
-            if ids != ["120", "121", "122", "123", "124", "125", "126", "127"]:
-                fail(f"python-can read {frames}")
+        if frames is None:
+            fail("python-can is not installed (Debian python3-can; scripts/install-deps installs it)")
+        ids = [line.split()[1] for line in frames]
+        if ids != ["120", "121", "122", "123", "124", "125", "126", "127"]:
+            fail(f"python-can read {frames}")
         text = run(args).stdout
         for needle in ("CAN bus 1000000 bit/s: 8 frames delivered", "CAN: TEC 0, REC 0, error-active; sent 8"):
             if needle not in text:
@@ -146,7 +147,7 @@ def can_bus(sim, tx, rx):
         a, b = run(args + fault), run(args + fault)
         if a.returncode != 0 or strip_wall(json.loads(a.stdout)) != strip_wall(json.loads(b.stdout)):
             fail("two runs with the same fault differ")
-        print("ok:", bus, tx_can, "python-can:", "skipped" if frames is None else len(frames), "frames")
+        print("ok:", bus, tx_can, "python-can:", len(frames), "frames")
 
 
 def main():

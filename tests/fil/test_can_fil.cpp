@@ -149,7 +149,7 @@ TEST(CanFirmware, LowerIdentifierWinsTheOtherSetsTxlarbAndRetries) {
         parsed = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     }
     if (!parsed)
-        GTEST_SKIP() << "python-can is not installed (Debian python3-can)";
+        FAIL() << "python-can is not installed (Debian python3-can; scripts/install-deps installs it)";
     char t1[32];
     std::snprintf(t1, sizeof t1, "%.6f", static_cast<double>(n.m[0]->can().to_ns(first) / 1000) / 1e6);
     EXPECT_EQ(text.substr(0, text.find('\n')), std::string(t1) + " 80 0 0 1 DE");

@@ -13,6 +13,9 @@
 ; RUN: %not %opt -passes=pic18 -disable-output %t/priority.ll 2>&1 | %FileCheck %s --check-prefix=PRIORITY
 ; RUN: %not %opt -passes=pic18 -disable-output %t/main-args.ll 2>&1 | %FileCheck %s --check-prefix=MAIN-ARGS
 ; RUN: %not %opt -passes=pic18 -disable-output %t/reserved.ll 2>&1 | %FileCheck %s --check-prefix=RESERVED
+; RUN: %not %opt -passes=pic18 -disable-output %t/host-exit.ll 2>&1 | %FileCheck %s --check-prefix=HOST-EXIT
+; RUN: %not %opt -passes=pic18 -disable-output %t/host-puts.ll 2>&1 | %FileCheck %s --check-prefix=HOST-PUTS
+; RUN: %opt -passes=pic18 -disable-output %t/math-call.ll
 
 ; WIDE: error: {{.*}}pic18-pass: 64-bit access to SFR 0xFD6 in function foo: the PIC18 has 8-bit registers
 ; FLOAT: error: {{.*}}pic18-pass: access of type 'float' to SFR 0xF81 in function foo: SFRs are 8-bit integer registers
@@ -26,6 +29,8 @@
 ; PRIORITY: error: {{.*}}pic18-pass: unknown interrupt priority 'medium' in function isr: use high_priority or low_priority
 ; MAIN-ARGS: error: {{.*}}pic18-pass: main with parameters in function main: firmware main is 'void main(void)'
 ; RESERVED: error: {{.*}}pic18-pass: function name __pic18_isr_high in function __pic18_isr_high: it is reserved for the simulator's entry point
+; HOST-EXIT: error: {{.*}}pic18-pass: call to exit() in function foo: the PIC18 has no process to end and no console: firmware cannot call it
+; HOST-PUTS: error: {{.*}}pic18-pass: call to puts() in function foo
 
 ;--- wide.ll
 @__pic18_sfr = external global [4096 x i8]
@@ -123,4 +128,29 @@ define void @isr() {
 }
 define void @__pic18_isr_high() {
   ret void
+}
+
+;--- host-exit.ll
+target triple = "x86_64-pc-linux-gnu"
+declare void @exit(i32)
+define void @foo() {
+  call void @exit(i32 1)
+  ret void
+}
+
+;--- host-puts.ll
+target triple = "x86_64-pc-linux-gnu"
+@msg = constant [3 x i8] c"hi\00"
+declare i32 @puts(i8*)
+define void @foo() {
+  %r = call i32 @puts(i8* getelementptr ([3 x i8], [3 x i8]* @msg, i64 0, i64 0))
+  ret void
+}
+
+;--- math-call.ll
+target triple = "x86_64-pc-linux-gnu"
+declare float @sinf(float)
+define float @foo(float %x) {
+  %s = call float @sinf(float %x)
+  ret float %s
 }

@@ -252,7 +252,7 @@ protected:
 TEST_F(VcdFile, GtkwaveReadsItBack)
 {
     if (!have("vcd2fst") || !have("fst2vcd"))
-        GTEST_SKIP() << "gtkwave's vcd2fst/fst2vcd not installed";
+        FAIL() << "gtkwave's vcd2fst/fst2vcd not installed (Debian gtkwave; scripts/install-deps installs it)";
     auto fst = dir / "tiny.fst";
     run("vcd2fst " + vcd.string() + " " + fst.string() + " 2>&1");
     std::string back = run("fst2vcd " + fst.string());
@@ -262,7 +262,7 @@ TEST_F(VcdFile, GtkwaveReadsItBack)
 TEST_F(VcdFile, SigrokReadsTheWires)
 {
     if (!have("sigrok-cli"))
-        GTEST_SKIP() << "sigrok-cli not installed";
+        FAIL() << "sigrok-cli not installed (Debian sigrok-cli; scripts/install-deps installs it)";
     std::string bits = run("sigrok-cli -i " + vcd.string() + " -O bits 2>&1");
     // One sample per 100 ns from #0 to #9, eight to a group; x reads as 0; no real channel.
     EXPECT_NE(bits.find("mcu0_RC0:00011111 1\n"), std::string::npos) << bits;

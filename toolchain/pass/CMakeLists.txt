@@ -5,6 +5,7 @@ add_library(Pic18Pass MODULE
   CostTable.cpp
   CycleCharging.cpp
   Diagnostics.cpp
+  HostCalls.cpp
   EntryPoints.cpp
   Patterns.cpp
   Plugin.cpp

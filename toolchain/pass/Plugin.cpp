@@ -4,6 +4,7 @@
 #include "CycleCharging.h"
 #include "Diagnostics.h"
 #include "EntryPoints.h"
+#include "HostCalls.h"
 #include "Runtime.h"
 #include "SfrLowering.h"
 #include "SpinLoops.h"
@@ -54,8 +55,10 @@ struct Pic18Pass : PassInfoMixin<Pic18Pass> {
         Runtime Rt(M);
         CostModel Costs(*Table, M.getDataLayout());
         std::vector<Function *> Functions = definedFunctions(M);
-        for (Function *F : Functions)
+        for (Function *F : Functions) {
+            rejectHostCalls(*F);
             SfrLowering(Rt).run(*F);
+        }
         for (Function *F : Functions) {
             if (!Costs.overrideOf(*F)) { // a fixed-cost function's callers pay for it
                 separateWaitLoops(*F);
