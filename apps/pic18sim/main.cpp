@@ -99,11 +99,18 @@ std::vector<std::unique_ptr<EdgeRecorder>> attach_recorders(System &sys, const R
     return out;
 }
 
-void write_trace(const std::string &path, System &sys, const std::vector<std::unique_ptr<EdgeRecorder>> &recs,
-                 uint64_t end) {
-    std::ofstream f(path, std::ios::binary);
-    if (!f)
+// Opened before the run, so that an unwritable path is said at once.
+std::unique_ptr<std::ofstream> open_trace(const std::string &path) {
+    if (path.empty())
+        return nullptr;
+    auto f = std::make_unique<std::ofstream>(path, std::ios::binary);
+    if (!*f)
         throw SimError("cannot write " + path);
+    return f;
+}
+
+void write_trace(std::ofstream &f, const std::string &path, System &sys,
+                 const std::vector<std::unique_ptr<EdgeRecorder>> &recs, uint64_t end) {
     std::vector<const EdgeRecorder *> list;
     for (const auto &r : recs)
         list.push_back(r.get());
@@ -119,6 +126,7 @@ int run(const RunnerOptions &o) {
         sys.add(c, FirmwareImage::load(o.firmware[i]));
     }
     auto recorders = attach_recorders(sys, o);
+    std::unique_ptr<std::ofstream> vcd = open_trace(o.vcd_path);
     std::unique_ptr<CanLink> can_link = attach_can(sys, o);
     PtyLink link = attach_pty(sys, o);
     uint64_t end = run_length(o);
@@ -138,8 +146,8 @@ int run(const RunnerOptions &o) {
     }
     uint64_t cycles = sys.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!o.vcd_path.empty())
-        write_trace(o.vcd_path, sys, recorders, cycles);
+    if (vcd)
+        write_trace(*vcd, o.vcd_path, sys, recorders, cycles);
     RunFigures fig{cycles, std::max(wall, 1e-9)};
     if (link.pty)
         fig.far_end = FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(),

@@ -21,6 +21,9 @@ cli_test(no_duration error ${sim} 2 "exactly one of --cycles N and --seconds S" 
 cli_test(bad_cycles error ${sim} 2 "--cycles wants a whole number" ${fil}/fil_t0_toggle.so --cycles 12x)
 cli_test(vcd_without_trace error ${sim} 2 "--vcd FILE and --trace PINS go together" ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd)
 cli_test(bad_pin error ${sim} 1 "unknown pin 'RD0'" ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd --trace RD0)
+# Checked before the run: a run of 10^12 cycles would take minutes.
+cli_test(unwritable_vcd error ${sim} 1 "cannot write /nonexistent/dir/x.vcd"
+          ${fil}/fil_t0_toggle.so --cycles 1000000000000 --vcd /nonexistent/dir/x.vcd --trace RC0)
 cli_test(missing_file error ${sim} 1 "nope.so: cannot open" ${CMAKE_CURRENT_BINARY_DIR}/nope.so --cycles 10)
 cli_test(text_file error ${sim} 1 "not an ELF shared object" ${CMAKE_CURRENT_SOURCE_DIR}/not_firmware.c --cycles 10)
 cli_test(without_pass error ${sim} 1 "not compiled with the pic18sim pass"
