@@ -119,6 +119,18 @@ void write_trace(std::ofstream &f, const std::string &path, System &sys,
         throw SimError("error writing " + path);
 }
 
+// A paced run sleeps in short steps, so that a signal stops it within 50 ms
+// however slow the pace (--pace 1e-9 would sleep for years).
+void sleep_until_or_stopped(std::chrono::steady_clock::time_point when) {
+    constexpr auto kStep = std::chrono::milliseconds(50);
+    while (!g_stop_requested) {
+        auto now = std::chrono::steady_clock::now();
+        if (now >= when)
+            return;
+        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(when - now, kStep));
+    }
+}
+
 int run(const RunnerOptions &o) {
     System sys;
     for (std::size_t i = 0; i < o.firmware.size(); ++i) {
@@ -142,7 +154,8 @@ int run(const RunnerOptions &o) {
         if (link.pty)
             link.pty->exchange(*link.line);
         if (pace > 0)
-            std::this_thread::sleep_until(t0 + std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace));
+            sleep_until_or_stopped(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                            std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace)));
     }
     uint64_t cycles = sys.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -2,6 +2,7 @@
 
 #include "faults.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -37,13 +38,24 @@ double parse_pace(const std::string &v) {
     return d;
 }
 
-// The bus counts whole nanoseconds per bit.
+// The bus counts whole nanoseconds per bit; CAN runs from 1 Mbit/s down to
+// a few kbit/s (the PIC18F258's slowest at 40 MHz is about 12 kbit/s).
 uint64_t parse_bitrate(const std::string &v) {
     double bps = parse_positive("--can-bitrate", v);
     double ns = 1e9 / bps;
-    if (bps > 1e6 || ns != std::floor(ns))
-        throw UsageError("--can-bitrate wants at most 1000000 bit/s with a whole number of ns per bit, not '" + v + "'");
+    if (bps > 1e6 || bps < 1e3 || ns != std::floor(ns))
+        throw UsageError("--can-bitrate wants 1000 to 1000000 bit/s with a whole number of ns per bit, not '" + v +
+                         "'");
     return static_cast<uint64_t>(ns);
+}
+
+// The model's range: above 64 MHz is beyond any PIC18; below 1 Hz a Tcy no
+// longer fits its picosecond count.
+double parse_fosc(const std::string &v) {
+    double hz = parse_positive("--fosc", v);
+    if (hz < 1 || hz > 64e6)
+        throw UsageError("--fosc wants a frequency from 1 Hz to 64 MHz, not '" + v + "'");
+    return hz;
 }
 
 // --usart-pty takes an optional PATH: the next argument, unless it is an
@@ -63,6 +75,8 @@ std::vector<std::string> split_commas(const std::string &v) {
         std::string item = v.substr(start, comma - start);
         if (item.empty())
             throw UsageError("--trace wants pin names separated by commas, like RC0,RC1");
+        if (std::find(out.begin(), out.end(), item) != out.end())
+            throw UsageError("--trace names " + item + " twice");
         out.push_back(item);
         if (comma == std::string::npos)
             return out;
@@ -89,6 +103,8 @@ void check(const RunnerOptions &o) {
         throw UsageError("--can-fault and --can-log need --can-bitrate BPS");
     if (o.vcd_path.empty() != o.trace_pins.empty())
         throw UsageError("--vcd FILE and --trace PINS go together");
+    if (o.seconds && *o.seconds * o.fosc_hz / 4.0 > 1.8e19)
+        throw UsageError("--seconds is more than 2^64 instruction cycles at this --fosc");
 }
 
 } // namespace
@@ -109,7 +125,7 @@ RunnerOptions parse_options(const std::vector<std::string> &args) {
         else if (a == "--seconds")
             o.seconds = parse_positive(a, value());
         else if (a == "--fosc")
-            o.fosc_hz = parse_positive(a, value());
+            o.fosc_hz = parse_fosc(value());
         else if (a == "--vcd")
             o.vcd_path = value();
         else if (a == "--trace")

@@ -21,6 +21,16 @@ cli_test(no_duration error ${sim} 2 "exactly one of --cycles N and --seconds S" 
 cli_test(bad_cycles error ${sim} 2 "--cycles wants a whole number" ${fil}/fil_t0_toggle.so --cycles 12x)
 cli_test(vcd_without_trace error ${sim} 2 "--vcd FILE and --trace PINS go together" ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd)
 cli_test(bad_pin error ${sim} 1 "unknown pin 'RD0'" ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd --trace RD0)
+cli_test(can_bitrate_too_slow error ${sim} 2 "--can-bitrate wants 1000 to 1000000 bit/s with a whole number of ns per bit, not '1e-3'"
+          ${fil}/fil_t0_toggle.so --cycles 10 --can-bitrate 1e-3)
+cli_test(fosc_too_low error ${sim} 2 "--fosc wants a frequency from 1 Hz to 64 MHz, not '1e-300'"
+          ${fil}/fil_t0_toggle.so --cycles 10 --fosc 1e-300)
+cli_test(fosc_too_high error ${sim} 2 "--fosc wants a frequency from 1 Hz to 64 MHz, not '1e12'"
+          ${fil}/fil_t0_toggle.so --cycles 10 --fosc 1e12)
+cli_test(seconds_overflow error ${sim} 2 "--seconds is more than 2\\^64 instruction cycles at this --fosc"
+          ${fil}/fil_t0_toggle.so --seconds 1e300)
+cli_test(trace_twice error ${sim} 2 "--trace names RC0 twice"
+          ${fil}/fil_t0_toggle.so --cycles 10 --vcd x.vcd --trace RC0,RC1,RC0)
 # Checked before the run: a run of 10^12 cycles would take minutes.
 cli_test(unwritable_vcd error ${sim} 1 "cannot write /nonexistent/dir/x.vcd"
           ${fil}/fil_t0_toggle.so --cycles 1000000000000 --vcd /nonexistent/dir/x.vcd --trace RC0)
@@ -46,6 +56,8 @@ cli_test(usart_baud_too_fast error ${sim} 2 "--usart-baud wants at most Fosc/16"
           ${fil}/fil_usart_echo.so --usart-pty --usart-baud 3e6)
 cli_test(usart_baud_without_pty error ${sim} 2 "--usart-baud B needs --usart-pty"
           ${fil}/fil_usart_echo.so --cycles 10 --usart-baud 9600)
+cli_test(slow_pace_stops_on_signal pace-signal ${sim} ${fil}/fil_t0_toggle.so)
+set_tests_properties(cli_slow_pace_stops_on_signal PROPERTIES TIMEOUT 30)
 cli_test(pace_negative error ${sim} 2 "--pace wants a number >= 0" ${fil}/fil_usart_echo.so --usart-pty --pace -1)
 cli_test(pty_both_durations error ${sim} 2 "at most one of --cycles N and --seconds S"
           ${fil}/fil_usart_echo.so --usart-pty --cycles 10 --seconds 1)
@@ -62,6 +74,6 @@ cli_test(can_fault_names_missing_node error ${sim} 2 "names node 3, which is not
           ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 1000000 --can-fault disconnect:node=3:from=1ms)
 cli_test(can_log_without_bus error ${sim} 2 "--can-fault and --can-log need --can-bitrate BPS"
           ${fil}/fil_can_tx.so --cycles 10 --can-log x.log)
-cli_test(can_bad_bitrate error ${sim} 2 "--can-bitrate wants at most 1000000 bit/s"
+cli_test(can_bad_bitrate error ${sim} 2 "--can-bitrate wants 1000 to 1000000 bit/s"
           ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 3e6)
 cli_test(can_without_bus error ${sim} 1 "no CAN bus is attached" ${fil}/fil_can_tx.so --cycles 100000)

@@ -150,6 +150,29 @@ def can_bus(sim, tx, rx):
         print("ok:", bus, tx_can, "python-can:", len(frames), "frames")
 
 
+def slow_pace_stops_on_signal(sim, fw):
+    """A run paced a billion times slower than real time sleeps between
+    windows; SIGINT must still end it at once, with its summary."""
+    import signal
+    import time
+    p = subprocess.Popen([sim, fw, "--cycles", "1000000", "--pace", "1e-9", "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    start = time.monotonic()
+    try:
+        out, err = p.communicate(timeout=5)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        fail("pic18sim --pace 1e-9 did not stop within 5 s of SIGINT")
+    took = time.monotonic() - start
+    if p.returncode != 0 or not json.loads(out)["stopped_by_signal"]:
+        fail(f"exit {p.returncode}, output {out!r} {err!r}")
+    if took > 1.0:
+        fail(f"SIGINT took {took:.2f} s to stop the run")
+    print(f"ok: stopped {took * 1000:.0f} ms after SIGINT")
+
+
 def main():
     check, sim, *args = sys.argv[1:]
     if check == "error":
@@ -167,6 +190,8 @@ def main():
         can_bus(sim, args[0], args[1])
     elif check == "summary":
         summary_readable(sim, args[0])
+    elif check == "pace-signal":
+        slow_pace_stops_on_signal(sim, args[0])
     else:
         fail("unknown check " + check)
 
