@@ -42,11 +42,16 @@ void Node::resync(uint64_t t) {
         begin_cell();
 }
 
+// Back on the wire a node waits for bus idle (integrates); a bus-off node
+// stays bus-off, its recovery count going on (rule 12: only 128 x 11
+// recessive bits end it).
 void Node::reconnect() {
     connected_ = true;
-    mode_ = Mode::Integrating;
     transmitting_ = false;
     drive_ = next_drive_ = kRecessive;
+    if (mode_ == Mode::BusOff)
+        return;
+    mode_ = Mode::Integrating;
     recessive_run_ = 0;
 }
 

@@ -169,6 +169,37 @@ TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
     EXPECT_EQ(b.received[0].second, f);
 }
 
+// A node disconnected and reconnected while bus-off stays bus-off: it sends
+// nothing until its 128 x 11 recessive bits, which go on counting while it
+// is off the wire (it reads its own recessive level) and after.
+TEST(CanTiming, ReconnectingDuringBusOffDoesNotEndIt) {
+    Bus bus(kBit);
+    TestNode a, b;
+    bus.attach(a);
+    bus.attach(b);
+    Frame f = frame(0x555, {0x00});
+    auto bits = frame_bits(f);
+    uint64_t s = 0;
+    while (!(bits[s].stuff && bits[s].field == Field::Data))
+        ++s;
+    uint64_t sof = kSof, sof32 = kSof;
+    for (int k = 1; k <= 32; ++k) {
+        bus.add_fault(BitFlipAt{sof + s * kBit});
+        if (k == 32)
+            sof32 = sof;
+        sof += (s + (k >= 16 ? 26 : 18)) * kBit;
+    }
+    uint64_t off = sof32 + (s + 1) * kBit; // as in the test above
+    bus.add_fault(Disconnect{0, off + 100 * kBit, off + 200 * kBit});
+    send(bus, 0, a, f, 0);
+    bus.advance_to(10000000);
+    ASSERT_EQ(a.states.size(), 4u);
+    EXPECT_EQ(a.states[2], std::make_pair(off, Counters{256, 0, ErrorState::BusOff}));
+    EXPECT_EQ(a.states[3], std::make_pair(off + (6 + 128 * 11) * kBit, Counters{0, 0, ErrorState::Active}));
+    ASSERT_EQ(b.received.size(), 1u) << "nothing sent in bus-off";
+    EXPECT_GT(b.received[0].first, a.states[3].first);
+}
+
 // Five equal bits at the CRC's end are followed by a stuff bit before the
 // CRC delimiter (stuffing covers the whole CRC sequence): the receivers'
 // destuffing agrees, bit by bit and at once.

@@ -68,6 +68,7 @@ set_tests_properties(cli_usart_pty_echo_paced cli_usart_pty_echo_sigint PROPERTI
 
 # The CAN bus options (--can-bitrate, --can-fault, --can-log) and summary.
 cli_test(can_bus can ${sim} ${fil}/fil_can_tx_eight.so ${fil}/fil_can_rx.so)
+cli_test(can_bus_off_survives_reconnection bus-off ${sim} ${fil}/fil_can_tx.so ${fil}/fil_can_rx.so)
 cli_test(can_bad_fault error ${sim} 2 "bad CAN fault \"noack:node=1\": unknown key 'node'"
           ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 1000000 --can-fault noack:node=1)
 cli_test(can_fault_names_missing_node error ${sim} 2 "names node 3, which is not attached"

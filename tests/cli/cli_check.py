@@ -173,6 +173,28 @@ def slow_pace_stops_on_signal(sim, fw):
     print(f"ok: stopped {took * 1000:.0f} ms after SIGINT")
 
 
+def bus_off_survives_reconnection(sim, tx, rx):
+    """Issue 15's scenario: 34 pairs of a stuck-dominant bus and the TX
+    node's disconnection, every 60 us. The TX node goes bus-off (32
+    transmit errors of 8: TEC 256); reconnected while bus-off it must stay
+    off the bus until 128 x 11 recessive bits, which the quiet bus after the
+    faults (2 ms) gives it well before the end (10 ms)."""
+    faults = []
+    for k in range(1, 35):
+        t = 60 * k
+        faults += ["--can-fault", f"stuck-dominant:from={t}us:to={t + 5}us",
+                   "--can-fault", f"disconnect:node=0:from={t + 10}us:to={t + 20}us"]
+    r = run([sim, tx, rx, "--cycles", "100000", "--can-bitrate", "1000000", "--json"] + faults)
+    if r.returncode != 0:
+        fail(r.stderr)
+    can = json.loads(r.stdout)["mcus"][0]["can"]
+    if can["errors"] < 32:
+        fail(f"the TX node never reached bus-off: {can}")
+    if can["state"] != "error-active" or can["tec"] >= 256:
+        fail(f"the TX node did not recover from bus-off: {can}")
+    print("ok:", can)
+
+
 def main():
     check, sim, *args = sys.argv[1:]
     if check == "error":
@@ -190,6 +212,8 @@ def main():
         can_bus(sim, args[0], args[1])
     elif check == "summary":
         summary_readable(sim, args[0])
+    elif check == "bus-off":
+        bus_off_survives_reconnection(sim, args[0], args[1])
     elif check == "pace-signal":
         slow_pace_stops_on_signal(sim, args[0])
     else:
