@@ -8,7 +8,11 @@
 using namespace pic18;
 using namespace pic18::test;
 
-// The ISR's first instruction runs kLatency Tcy after the overflow, wherever
+// Decision T1, from the datasheet: the instruction in progress (1 Tcy) and
+// the 2-cycle forced call to the vector; not the model's own constant.
+constexpr uint64_t kDatasheetLatencyTcy = 3;
+
+// The ISR's first instruction runs 3 Tcy after the overflow, wherever
 // in main's code the overflow falls, so RC0 rises a constant time after it.
 TEST(InterruptsFirmware, LatencyIsConstantFromTheOverflow) {
     Mcu m(config(), firmware("latency"));
@@ -18,7 +22,7 @@ TEST(InterruptsFirmware, LatencyIsConstantFromTheOverflow) {
     m.run_until(100 * 256);
     const IsrStats &s = m.irq().stats(Vector::High);
     EXPECT_GE(s.count, 95u);
-    EXPECT_EQ(s.worst_latency, InterruptController::kLatency);
+    EXPECT_EQ(s.worst_latency, kDatasheetLatencyTcy);
     uint64_t t0_write = 0;
     for (const TracedAccess &t : log)
         if (t.access.addr == sfr::T0CON && t.access.write)
@@ -28,7 +32,7 @@ TEST(InterruptsFirmware, LatencyIsConstantFromTheOverflow) {
     ASSERT_GE(rises.size(), 95u);
     // Overflow k is at t0_write + 256 k (T0CON write starts the timer).
     uint64_t first_offset = rises[0] - (t0_write + 256);
-    EXPECT_GE(first_offset, InterruptController::kLatency);
+    EXPECT_GE(first_offset, kDatasheetLatencyTcy);
     for (std::size_t k = 0; k < rises.size(); ++k)
         ASSERT_EQ(rises[k], t0_write + 256 * (k + 1) + first_offset) << "interrupt " << k;
     EXPECT_EQ(s.min_cycles, s.max_cycles);

@@ -14,6 +14,10 @@
 using namespace pic18;
 using namespace pic18::test;
 
+// Decision T1, from the datasheet: the instruction in progress (1 Tcy) and
+// the 2-cycle forced call to the vector; not the model's own constant.
+constexpr uint64_t kDatasheetLatencyTcy = 3;
+
 namespace {
 
 constexpr uint64_t kBit = 88;        // SPBRG 21, BRGH 1: 113636 Bd
@@ -162,7 +166,7 @@ TEST(UsartFirmware, InterruptDrivenEchoKeepsUp) {
     EXPECT_EQ(host.bytes(), sent);
     const IsrStats &high = m.irq().stats(Vector::High);
     EXPECT_EQ(high.count, sent.size());
-    EXPECT_EQ(high.worst_latency, InterruptController::kLatency);
+    EXPECT_EQ(high.worst_latency, kDatasheetLatencyTcy);
     EXPECT_EQ(m.irq().lost(Irq::RC), 0u);
     EXPECT_EQ(m.usart().stats().overruns, 0u);
 }

@@ -12,6 +12,10 @@
 using namespace pic18;
 using namespace pic18::test;
 
+// Decision T1, from the datasheet: the instruction in progress (1 Tcy) and
+// the 2-cycle forced call to the vector; not the model's own constant.
+constexpr uint64_t kDatasheetLatencyTcy = 3;
+
 namespace {
 
 // The cycle of each zone-start TMR2 write (T2CON set to 1:1 just before):
@@ -69,7 +73,7 @@ TEST(SlaveFallZone, StepHandlerFitsTheNominalStep) {
     // 3-Tcy latency 48 of the 56.
     EXPECT_EQ(best, 25u);
     EXPECT_EQ(worst, 45u);
-    EXPECT_LE(worst + InterruptController::kLatency, 56u - 8u);
+    EXPECT_LE(worst + kDatasheetLatencyTcy, 56u - 8u);
     rig.run_for_ms(500);
     EXPECT_EQ(rig.mcu().irq().lost(Irq::TMR2), 0u);
 }
