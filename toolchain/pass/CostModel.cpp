@@ -89,9 +89,11 @@ uint64_t CostModel::width(StringRef Op, const Instruction &I, Growth G) const {
     return lanes(I.getType()) * Table.byWidth(Op, resultBits(I), G);
 }
 
+// A compare computes at its operands' width, not its i1 result's.
 unsigned CostModel::resultBits(const Instruction &I) const {
-    unsigned Bits = scalarBits(I.getType());
-    if (!Narrow || !I.getType()->isIntOrIntVectorTy())
+    Type *Ty = isa<ICmpInst>(I) ? I.getOperand(0)->getType() : I.getType();
+    unsigned Bits = scalarBits(Ty);
+    if (!Narrow || !Ty->isIntOrIntVectorTy())
         return Bits;
     return std::min(Bits, Narrow->ofResult(I));
 }
@@ -196,10 +198,7 @@ uint64_t CostModel::compare(const Instruction &I) const {
     if (auto *And = dyn_cast<BinaryOperator>(Cmp.getOperand(0)); And && isBitTest(*And))
         return isBitTestOfRead(*And) ? 0 : get("bit.test");
     Type *Ty = Cmp.getOperand(0)->getType();
-    // The operands' width, not the i1 result's.
-    unsigned Bits = scalarBits(Ty);
-    if (Narrow && Ty->isIntOrIntVectorTy())
-        Bits = std::min(Bits, Narrow->ofResult(Cmp));
+    unsigned Bits = resultBits(Cmp);
     uint64_t Lanes = lanes(Ty);
     auto *Rhs = dyn_cast<Constant>(Cmp.getOperand(1));
     if (Cmp.isEquality() && Rhs && Rhs->isNullValue())
@@ -207,8 +206,6 @@ uint64_t CostModel::compare(const Instruction &I) const {
     return Lanes * Table.byWidth("cmp", Bits);
 }
 
-// Only the added bytes that some user reads are materialised (CLRF/SETF);
-// a source computed narrower than its type has fewer bytes of its own.
 // A value carried around a loop: SDCC keeps it in one pseudo-register and
 // computes its next value in another, copying between them each iteration
 // (phi.byte per byte; XC8 updates in place, 0). Other phis are free.
@@ -495,10 +492,6 @@ bool CostModel::endsSegment(const Instruction &I) const {
     default: return isFirmwareCall(*Call);
     }
 }
-
-} // namespace pic18
-
-namespace pic18 {
 
 void explainCosts(const Function &F, const CostModel &Costs, raw_ostream &OS) {
     OS << "pic18 costs: " << F.getName() << "\n";
