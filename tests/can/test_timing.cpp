@@ -130,22 +130,29 @@ TEST(CanTiming, LoneTransmitterBecomesErrorPassiveAndStaysAt128) {
 
 // A flip seen by every node turns a recessive stuff bit in the data field
 // dominant: the transmitter reads a bit error, the receiver a stuff error, at
-// the same bit.  32 of them take the transmitter to bus-off (TEC 256).
+// the same bit.  32 of them take the transmitter (node 0) to bus-off (TEC
+// 256).  Returns the bus-off instant: the bit after the 32nd flipped one.
+static uint64_t flip_to_bus_off(Bus &bus, const Frame &f) {
+    auto bits = frame_bits(f);
+    uint64_t s = 0;
+    while (!(bits[s].stuff && bits[s].field == Field::Data))
+        ++s;
+    uint64_t sof = kSof, off = 0;
+    for (int k = 1; k <= 32; ++k) {
+        bus.add_fault(BitFlipAt{sof + s * kBit});
+        off = sof + (s + 1) * kBit;
+        sof += (s + (k >= 16 ? 26 : 18)) * kBit; // passive from the 16th: + suspend
+    }
+    return off;
+}
+
 TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
     Bus bus(kBit);
     TestNode a, b;
     bus.attach(a);
     bus.attach(b);
     Frame f = frame(0x555, {0x00});
-    auto bits = frame_bits(f);
-    uint64_t s = 0;
-    while (!(bits[s].stuff && bits[s].field == Field::Data))
-        ++s;
-    uint64_t sof = kSof;
-    for (int k = 1; k <= 32; ++k) {
-        bus.add_fault(BitFlipAt{sof + s * kBit});
-        sof += (s + (k >= 16 ? 26 : 18)) * kBit; // passive from the 16th: + suspend
-    }
+    uint64_t expected_off = flip_to_bus_off(bus, f);
     send(bus, 0, a, f, 0);
     bus.advance_to(10000000);
     ASSERT_EQ(a.states.size(), 4u);
@@ -154,11 +161,7 @@ TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
     EXPECT_EQ(a.states[2].second, (Counters{256, 0, ErrorState::BusOff}));
     EXPECT_EQ(a.states[3].second, (Counters{0, 0, ErrorState::Active}));
     uint64_t off = a.states[2].first;
-    // The bus-off instant: the bit after the 32nd flipped one.
-    uint64_t sof32 = kSof;
-    for (int k = 1; k < 32; ++k)
-        sof32 += (s + (k >= 16 ? 26 : 18)) * kBit;
-    EXPECT_EQ(off, sof32 + (s + 1) * kBit);
+    EXPECT_EQ(off, expected_off);
     // b's active flag fills the 6 bits after; then 128 x 11 recessive bits.
     EXPECT_EQ(a.states[3].first, off + (6 + 128 * 11) * kBit);
     EXPECT_EQ(b.errors.size(), 32u);
@@ -178,18 +181,7 @@ TEST(CanTiming, ReconnectingDuringBusOffDoesNotEndIt) {
     bus.attach(a);
     bus.attach(b);
     Frame f = frame(0x555, {0x00});
-    auto bits = frame_bits(f);
-    uint64_t s = 0;
-    while (!(bits[s].stuff && bits[s].field == Field::Data))
-        ++s;
-    uint64_t sof = kSof, sof32 = kSof;
-    for (int k = 1; k <= 32; ++k) {
-        bus.add_fault(BitFlipAt{sof + s * kBit});
-        if (k == 32)
-            sof32 = sof;
-        sof += (s + (k >= 16 ? 26 : 18)) * kBit;
-    }
-    uint64_t off = sof32 + (s + 1) * kBit; // as in the test above
+    uint64_t off = flip_to_bus_off(bus, f);
     bus.add_fault(Disconnect{0, off + 100 * kBit, off + 200 * kBit});
     send(bus, 0, a, f, 0);
     bus.advance_to(10000000);
