@@ -17,8 +17,11 @@ enable_testing()
 add_subdirectory(toolchain/gen)
 # LLVM pass plugin, cost tables, firmware runtime stub, pic18-cc, pic18_add_firmware().
 add_subdirectory(toolchain)
-# The MCU model: core, loader, peripherals, recorders.
+# The MCU model: kernel, peripherals, the chip, inputs and outputs.
+add_subdirectory(kernel)
 add_subdirectory(periph)
+add_subdirectory(mcu)
+add_subdirectory(io)
 # The CAN bus model (can/): nodes, arbitration, error confinement, faults, candump log.
 add_subdirectory(can)
 # External parts on the boards (analog multiplexer, ...).

@@ -2,7 +2,7 @@
 pic18_add_firmware(bench_t0_idle SOURCES ${PROJECT_SOURCE_DIR}/tests/fil/fw/t0_toggle.c)
 pic18_add_firmware(bench_t0_busy SOURCES ${PROJECT_SOURCE_DIR}/tests/fil/fw/t0_busy.c)
 add_executable(pic18bench pic18bench.cpp)
-target_link_libraries(pic18bench PRIVATE pic18periph)
+target_link_libraries(pic18bench PRIVATE pic18io)
 target_compile_definitions(pic18bench PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   GPSIM_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gpsim/run-gpsim.sh")
 add_dependencies(pic18bench bench_t0_idle bench_t0_busy)

@@ -3,7 +3,7 @@
 // for 1e8 and 1e9 cycles, next to gpsim running the same program written in
 // PIC18 assembly (bench/gpsim).  Prints simulated cycles per wall second and
 // the ratio.  Not a test: wall-clock figures vary with the machine.
-#include "system.h"
+#include "mcu/system.h"
 
 #include <chrono>
 #include <cstdio>

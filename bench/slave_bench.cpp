@@ -9,8 +9,8 @@
 // (RB0 high) under each controller.  Each speed figure is the fastest of
 // five runs.  Not a test: wall-clock figures vary
 // with the machine; the work per period is simulated time.
-#include "recorder.h"
-#include "slave_rig.h"
+#include "io/recorder.h"
+#include "boards/slave_rig.h"
 
 #include "protocol.h"
 #include "slave_pins.h"

@@ -1,4 +1,4 @@
-#include "master_standin.h"
+#include "boards/master_standin.h"
 
 #include "protocol.h"
 

@@ -5,8 +5,8 @@
 // they were queued, as soon as the bus lets them.
 #pragma once
 
-#include "bus.h"
-#include "controller.h"
+#include "can/bus.h"
+#include "can/controller.h"
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "slave_rig.h"
+#include "boards/slave_rig.h"
 
 #include "protocol.h"
 

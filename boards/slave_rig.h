@@ -6,9 +6,9 @@
 // them.
 #pragma once
 
-#include "master_standin.h"
-#include "slave_unit.h"
-#include "system.h"
+#include "boards/master_standin.h"
+#include "boards/slave_unit.h"
+#include "mcu/system.h"
 
 #include <array>
 #include <memory>

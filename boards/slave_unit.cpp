@@ -1,4 +1,4 @@
-#include "slave_unit.h"
+#include "boards/slave_unit.h"
 
 #include "protocol.h"
 #include "slave_pins.h"

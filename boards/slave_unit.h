@@ -5,10 +5,10 @@
 // the System the unit's rig runs.
 #pragma once
 
-#include "analog_mux.h"
-#include "leg.h"
-#include "mcu.h"
-#include "servo.h"
+#include "plant/analog_mux.h"
+#include "plant/leg.h"
+#include "mcu/mcu.h"
+#include "plant/servo.h"
 
 #include <array>
 #include <memory>

@@ -2,5 +2,5 @@
 # injection and the candump log.  Independent of the MCU model.
 add_library(pic18can STATIC
   bus.cpp candump.cpp confinement.cpp decoder.cpp faults.cpp frame.cpp node.cpp)
-target_include_directories(pic18can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pic18can PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(pic18can PRIVATE -Wall -Wextra)

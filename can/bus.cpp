@@ -1,6 +1,6 @@
-#include "bus.h"
+#include "can/bus.h"
 
-#include "prng.h"
+#include "can/prng.h"
 
 #include <algorithm>
 #include <stdexcept>

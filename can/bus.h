@@ -8,9 +8,9 @@
 // it in lock-step through next_event_time() and advance_to().
 #pragma once
 
-#include "controller.h"
-#include "faults.h"
-#include "node.h"
+#include "can/controller.h"
+#include "can/faults.h"
+#include "can/node.h"
 
 #include <functional>
 #include <queue>

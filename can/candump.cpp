@@ -1,4 +1,4 @@
-#include "candump.h"
+#include "can/candump.h"
 
 #include <cstdio>
 

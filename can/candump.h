@@ -2,7 +2,7 @@
 // simulated time: can-utils (canplayer, log2asc) and python-can read it.
 #pragma once
 
-#include "frame.h"
+#include "can/frame.h"
 
 #include <cstdint>
 #include <ostream>

@@ -1,4 +1,4 @@
-#include "confinement.h"
+#include "can/confinement.h"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 // receive error counters and the state they put a node in.
 #pragma once
 
-#include "controller.h"
+#include "can/controller.h"
 
 namespace can {
 

@@ -3,7 +3,7 @@
 // bus time in nanoseconds.
 #pragma once
 
-#include "frame.h"
+#include "can/frame.h"
 
 #include <cstdint>
 #include <optional>

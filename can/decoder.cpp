@@ -1,4 +1,4 @@
-#include "decoder.h"
+#include "can/decoder.h"
 
 namespace can {
 

@@ -2,7 +2,7 @@
 // fields as they arrive, and checks stuffing, the CRC and the fixed-form bits.
 #pragma once
 
-#include "frame.h"
+#include "can/frame.h"
 
 #include <vector>
 

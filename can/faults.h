@@ -3,7 +3,7 @@
 // deterministic: a random one takes its seed.
 #pragma once
 
-#include "frame.h"
+#include "can/frame.h"
 
 #include <cstdint>
 #include <optional>

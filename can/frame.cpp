@@ -1,4 +1,4 @@
-#include "frame.h"
+#include "can/frame.h"
 
 #include <cstdio>
 #include <stdexcept>

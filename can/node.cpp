@@ -1,4 +1,4 @@
-#include "node.h"
+#include "can/node.h"
 
 #include <algorithm>
 

@@ -4,10 +4,10 @@
 // it drives in the next cell.
 #pragma once
 
-#include "confinement.h"
-#include "controller.h"
-#include "decoder.h"
-#include "faults.h"
+#include "can/confinement.h"
+#include "can/controller.h"
+#include "can/decoder.h"
+#include "can/faults.h"
 
 #include <optional>
 #include <set>

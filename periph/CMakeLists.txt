@@ -1,9 +1,5 @@
-# The MCU model: core (time, events, fibers, loader) and the peripherals.
+# The PIC18F258's peripherals, one per datasheet chapter.
 add_library(pic18periph STATIC
-  adc.cpp analog.cpp can_module.cpp timer1.cpp timer2.cpp
-  core.cpp fiber.cpp firmware.cpp interrupts.cpp mcu.cpp pin.cpp ports.cpp
-  recorder.cpp sfr_bus.cpp system.cpp timer0.cpp vcd.cpp
-  usart.cpp serial_line.cpp usart_pty.cpp)
-target_include_directories(pic18periph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/toolchain/fwrt)
-target_link_libraries(pic18periph PUBLIC pic18_sfr_map pic18can boost_context ${CMAKE_DL_LIBS})
+  adc.cpp can_module.cpp interrupts.cpp ports.cpp timer0.cpp timer1.cpp timer2.cpp usart.cpp)
+target_link_libraries(pic18periph PUBLIC pic18kernel pic18_sfr_map pic18can)
 target_compile_options(pic18periph PRIVATE -Wall -Wextra)

@@ -1,4 +1,4 @@
-#include "adc.h"
+#include "periph/adc.h"
 
 #include "pic18/sfr_map.h"
 

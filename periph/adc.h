@@ -13,11 +13,11 @@
 // keeps the previous result.
 #pragma once
 
-#include "analog.h"
-#include "core.h"
-#include "interrupts.h"
-#include "ports.h"
-#include "sfr_bus.h"
+#include "kernel/analog.h"
+#include "kernel/core.h"
+#include "periph/interrupts.h"
+#include "periph/ports.h"
+#include "kernel/sfr_bus.h"
 
 #include <array>
 

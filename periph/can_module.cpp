@@ -1,6 +1,6 @@
-#include "can_module.h"
+#include "periph/can_module.h"
 
-#include "bus.h"
+#include "can/bus.h"
 #include "pic18/sfr_map.h"
 
 namespace pic18 {

@@ -17,11 +17,11 @@
 // the callback's cycle when the effect is applied.
 #pragma once
 
-#include "bus.h"
-#include "controller.h"
-#include "core.h"
-#include "interrupts.h"
-#include "sfr_bus.h"
+#include "can/bus.h"
+#include "can/controller.h"
+#include "kernel/core.h"
+#include "periph/interrupts.h"
+#include "kernel/sfr_bus.h"
 
 #include <array>
 #include <optional>

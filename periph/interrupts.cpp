@@ -1,4 +1,4 @@
-#include "interrupts.h"
+#include "periph/interrupts.h"
 
 #include "pic18/sfr_map.h"
 

@@ -6,8 +6,8 @@
 // is a lost interrupt.
 #pragma once
 
-#include "core.h"
-#include "sfr_bus.h"
+#include "kernel/core.h"
+#include "kernel/sfr_bus.h"
 
 #include <array>
 #include <cstdint>

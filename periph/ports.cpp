@@ -1,4 +1,4 @@
-#include "ports.h"
+#include "periph/ports.h"
 
 #include "pic18/sfr_map.h"
 

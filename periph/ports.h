@@ -5,9 +5,9 @@
 // has RA0..RA5 only.
 #pragma once
 
-#include "core.h"
-#include "pin.h"
-#include "sfr_bus.h"
+#include "kernel/core.h"
+#include "kernel/pin.h"
+#include "kernel/sfr_bus.h"
 
 #include <array>
 #include <deque>

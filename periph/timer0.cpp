@@ -1,4 +1,4 @@
-#include "timer0.h"
+#include "periph/timer0.h"
 
 #include "pic18/sfr_map.h"
 

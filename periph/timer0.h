@@ -6,10 +6,10 @@
 // the next two Tcy.  The count is computed from the cycle, never stepped.
 #pragma once
 
-#include "core.h"
-#include "interrupts.h"
-#include "pin.h"
-#include "sfr_bus.h"
+#include "kernel/core.h"
+#include "periph/interrupts.h"
+#include "kernel/pin.h"
+#include "kernel/sfr_bus.h"
 
 namespace pic18 {
 

@@ -1,4 +1,4 @@
-#include "timer1.h"
+#include "periph/timer1.h"
 
 #include "pic18/sfr_map.h"
 

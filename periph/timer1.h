@@ -7,10 +7,10 @@
 // count is computed from the cycle; the overflow is an event.
 #pragma once
 
-#include "core.h"
-#include "interrupts.h"
-#include "pin.h"
-#include "sfr_bus.h"
+#include "kernel/core.h"
+#include "periph/interrupts.h"
+#include "kernel/pin.h"
+#include "kernel/sfr_bus.h"
 
 namespace pic18 {
 

@@ -1,4 +1,4 @@
-#include "timer2.h"
+#include "periph/timer2.h"
 
 #include "pic18/sfr_map.h"
 

@@ -6,9 +6,9 @@
 // computed from the cycle; the next flag is an event.
 #pragma once
 
-#include "core.h"
-#include "interrupts.h"
-#include "sfr_bus.h"
+#include "kernel/core.h"
+#include "periph/interrupts.h"
+#include "kernel/sfr_bus.h"
 
 namespace pic18 {
 

@@ -1,4 +1,4 @@
-#include "usart.h"
+#include "periph/usart.h"
 
 #include "pic18/sfr_map.h"
 

@@ -14,10 +14,10 @@
 // cleared.  Nothing ticks: every bit is an event.
 #pragma once
 
-#include "core.h"
-#include "interrupts.h"
-#include "pin.h"
-#include "sfr_bus.h"
+#include "kernel/core.h"
+#include "periph/interrupts.h"
+#include "kernel/pin.h"
+#include "kernel/sfr_bus.h"
 
 #include <deque>
 #include <functional>

@@ -1,6 +1,6 @@
 # External parts on the boards, outside the MCU: analog multiplexer, ...
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(pic18plant STATIC analog_mux.cpp servo_spec.cpp servo.cpp leg.cpp)
-target_include_directories(pic18plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pic18plant PUBLIC pic18periph Eigen3::Eigen)
+target_include_directories(pic18plant PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pic18plant PUBLIC pic18io Eigen3::Eigen)
 target_compile_options(pic18plant PRIVATE -Wall -Wextra)

@@ -1,4 +1,4 @@
-#include "analog_mux.h"
+#include "plant/analog_mux.h"
 
 namespace pic18 {
 

@@ -7,9 +7,9 @@
 // floats) and the new one closes t_on later (docs/decisions.md X1, X2).
 #pragma once
 
-#include "analog.h"
-#include "core.h"
-#include "pin.h"
+#include "kernel/analog.h"
+#include "kernel/core.h"
+#include "kernel/pin.h"
 
 #include <array>
 

@@ -1,4 +1,4 @@
-#include "leg.h"
+#include "plant/leg.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 // normal forces, from which the centre of pressure follows.
 #pragma once
 
-#include "analog.h"
-#include "servo.h"
+#include "kernel/analog.h"
+#include "plant/servo.h"
 
 #include <Eigen/Dense>
 

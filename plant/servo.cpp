@@ -1,4 +1,4 @@
-#include "servo.h"
+#include "plant/servo.h"
 
 #include <algorithm>
 #include <cmath>

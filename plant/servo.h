@@ -11,9 +11,9 @@
 // raised by the drive current while the motor is driven.
 #pragma once
 
-#include "analog.h"
-#include "pin.h"
-#include "servo_spec.h"
+#include "kernel/analog.h"
+#include "kernel/pin.h"
+#include "plant/servo_spec.h"
 
 #include <Eigen/Dense>
 

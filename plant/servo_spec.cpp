@@ -1,4 +1,4 @@
-#include "servo_spec.h"
+#include "plant/servo_spec.h"
 
 #include <fstream>
 #include <stdexcept>

@@ -1,10 +1,10 @@
 // pic18sim: run one or more firmware files on simulated PIC18F258s.
-#include "candump.h"
-#include "options.h"
-#include "recorder.h"
-#include "summary.h"
-#include "system.h"
-#include "usart_pty.h"
+#include "can/candump.h"
+#include "pic18sim/options.h"
+#include "io/recorder.h"
+#include "pic18sim/summary.h"
+#include "mcu/system.h"
+#include "io/usart_pty.h"
 
 #include <chrono>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "options.h"
+#include "pic18sim/options.h"
 
-#include "faults.h"
+#include "can/faults.h"
 
 #include <algorithm>
 #include <cerrno>

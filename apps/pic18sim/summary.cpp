@@ -1,4 +1,4 @@
-#include "summary.h"
+#include "pic18sim/summary.h"
 
 #include <cstdio>
 #include <string>

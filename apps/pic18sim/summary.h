@@ -1,8 +1,8 @@
 // What a run of the pic18sim runner reports, as text for people and as JSON.
 #pragma once
 
-#include "serial_line.h"
-#include "system.h"
+#include "io/serial_line.h"
+#include "mcu/system.h"
 
 #include <optional>
 #include <ostream>

@@ -2,7 +2,7 @@
 # (PWM statistics, PNG encoding, rasterising, options) are a library for
 # the unit tests.
 add_library(scopelib STATIC pwm_stats.cpp png.cpp font.cpp raster.cpp plot.cpp options.cpp bench.cpp)
-target_include_directories(scopelib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(scopelib PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(scopelib PUBLIC pic18boards)
 target_compile_options(scopelib PRIVATE -Wall -Wextra)
 

@@ -1,6 +1,6 @@
-#include "bench.h"
+#include "scope/bench.h"
 
-#include "frame.h"
+#include "can/frame.h"
 #include "protocol.h"
 #include "slave_pins.h"
 

@@ -3,9 +3,9 @@
 // schedule.
 #pragma once
 
-#include "options.h"
-#include "plot.h"
-#include "slave_rig.h"
+#include "scope/options.h"
+#include "scope/plot.h"
+#include "boards/slave_rig.h"
 
 #include <array>
 #include <deque>

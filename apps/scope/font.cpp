@@ -1,4 +1,4 @@
-#include "font.h"
+#include "scope/font.h"
 
 #include <cctype>
 

@@ -1,11 +1,11 @@
 // scope: run a board, record its pins and analog nets, tabulate the PWM
 // channels, write the recording as a VCD and a PNG.
-#include "bench.h"
-#include "options.h"
-#include "plot.h"
-#include "pwm_stats.h"
+#include "scope/bench.h"
+#include "scope/options.h"
+#include "scope/plot.h"
+#include "scope/pwm_stats.h"
 #include "protocol.h"
-#include "summary.h"
+#include "pic18sim/summary.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "options.h"
+#include "scope/options.h"
 
 #include <algorithm>
 #include <cerrno>

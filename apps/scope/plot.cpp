@@ -1,6 +1,6 @@
-#include "plot.h"
+#include "scope/plot.h"
 
-#include "raster.h"
+#include "scope/raster.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,9 +3,9 @@
 // the bottom.
 #pragma once
 
-#include "png.h"
-#include "raster.h"
-#include "recorder.h"
+#include "scope/png.h"
+#include "scope/raster.h"
+#include "io/recorder.h"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "png.h"
+#include "scope/png.h"
 
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-#include "pwm_stats.h"
+#include "scope/pwm_stats.h"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 // Period and pulse-width statistics of a PWM pin from its recorded edges.
 #pragma once
 
-#include "recorder.h"
+#include "io/recorder.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "raster.h"
+#include "scope/raster.h"
 
-#include "font.h"
+#include "scope/font.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -2,8 +2,8 @@
 // reduction of a recorded trace to one span per pixel column.
 #pragma once
 
-#include "png.h"
-#include "recorder.h"
+#include "scope/png.h"
+#include "io/recorder.h"
 
 #include <string_view>
 #include <vector>

@@ -1,7 +1,7 @@
 // The master stand-in against a scripted CAN peer on a bare bus: actuation
 // packets' bytes as protocol.h lays them out, sensor packets decoded, frames
 // in queue order and not before their cycle, bad fields refused.
-#include "master_standin.h"
+#include "boards/master_standin.h"
 
 #include "protocol.h"
 

@@ -1,13 +1,13 @@
 // The scope's pure parts: PWM statistics from edges, CRC-32 / Adler-32 and
 // the PNG's structure, rasterising traces into columns, the time axis, the
 // options; and the analog recorder behind its analog traces.
-#include "bench.h"
-#include "options.h"
-#include "plot.h"
-#include "png.h"
-#include "pwm_stats.h"
-#include "raster.h"
-#include "recorder.h"
+#include "scope/bench.h"
+#include "scope/options.h"
+#include "scope/plot.h"
+#include "scope/png.h"
+#include "scope/pwm_stats.h"
+#include "scope/raster.h"
+#include "io/recorder.h"
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 // RA1..RA3, RC0..RC2 to servos 0..2, the multiplexer's selects and inputs
 // in front of AN0, the CAN bus to the master stand-in; deterministic steps;
 // bad configurations refused with a reason.
-#include "slave_rig.h"
+#include "boards/slave_rig.h"
 
 #include "pic18/sfr_map.h"
 #include "protocol.h"
-#include "recorder.h"
+#include "io/recorder.h"
 #include "slave_pins.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "faults.h"
+#include "can/faults.h"
 
 #include <gtest/gtest.h>
 

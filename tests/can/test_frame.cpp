@@ -1,5 +1,5 @@
-#include "candump.h"
-#include "frame.h"
+#include "can/candump.h"
+#include "can/frame.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // callback as text ("t=113000 rx 123#...") and in typed lists.
 #pragma once
 
-#include "bus.h"
-#include "candump.h"
+#include "can/bus.h"
+#include "can/candump.h"
 
 #include <deque>
 #include <string>

@@ -3,7 +3,7 @@
 // a numeric derivative of the leg's forward kinematics (plant/leg.h's
 // convention: a link at phi from hanging down points along (sin, -cos) phi).
 #include "fake_database.h"
-#include "leg.h"
+#include "plant/leg.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // are measured between SFR accesses the firmware made (traced with their
 // cycles) and flag changes seen cycle by cycle, so they do not depend on
 // what the compiled code costs.
-#include "analog_mux.h"
+#include "plant/analog_mux.h"
 #include "fil_support.h"
 
 #include <gtest/gtest.h>

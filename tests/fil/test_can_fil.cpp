@@ -3,8 +3,8 @@
 // Arrival cycles are read from the receiver's PIR3 cycle by cycle; requests
 // from the firmware's own SFR writes.
 #include "fil_support.h"
-#include "candump.h"
-#include "system.h"
+#include "can/candump.h"
+#include "mcu/system.h"
 
 #include <gtest/gtest.h>
 

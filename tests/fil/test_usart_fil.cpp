@@ -2,8 +2,8 @@
 // through a pseudo-terminal at 115200 Bd, an overrun, and baud mismatches.
 // Frame timing is measured from RC6 edges, in cycles.
 #include "fil_support.h"
-#include "serial_line.h"
-#include "usart_pty.h"
+#include "io/serial_line.h"
+#include "io/usart_pty.h"
 
 #include <gtest/gtest.h>
 

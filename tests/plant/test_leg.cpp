@@ -1,7 +1,7 @@
 // The two-link leg: gravity torques against hand-computed values, the foot
 // sensors and the centre of pressure, and the hip servo holding the leg
 // against gravity with its P loop's droop.
-#include "leg.h"
+#include "plant/leg.h"
 
 #include <gtest/gtest.h>
 

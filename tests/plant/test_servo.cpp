@@ -1,7 +1,7 @@
 // An RC servo driven through its PWM pin at 40 MHz (Tcy 100 ns): pulse
 // decoding, the dead band, the step response with and without load, the
 // potentiometer line and the current pulses on it, the presets file.
-#include "servo.h"
+#include "plant/servo.h"
 
 #include <gtest/gtest.h>
 

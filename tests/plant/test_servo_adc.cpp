@@ -1,7 +1,7 @@
 // The servo's line on AN0 of a PIC18F258 without firmware: a conversion
 // reads the line at its sampling instant, pot plus current bump while the
 // motor is driven, the pot alone once the servo holds.
-#include "servo.h"
+#include "plant/servo.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -4,8 +4,8 @@
 // recorded pin edges.
 #pragma once
 
-#include "recorder.h"
-#include "slave_rig.h"
+#include "io/recorder.h"
+#include "boards/slave_rig.h"
 
 #include "protocol.h"
 #include "slave_pins.h"

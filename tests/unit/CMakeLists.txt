@@ -1,7 +1,7 @@
 # Register-level and component unit tests (no firmware).
 function(pic18_unit_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pic18periph GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE pic18io GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES LABELS unit)
 endfunction()
 

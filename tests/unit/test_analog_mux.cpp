@@ -1,7 +1,7 @@
 // The 4051-style multiplexer in front of an ADC input: selection from port
 // pins, break-before-make switching delays, and the hold capacitor's
 // partial charge when a conversion starts right after a switch.
-#include "analog_mux.h"
+#include "plant/analog_mux.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Register-level tests of the CAN module: MCUs without firmware on one
 // can::Bus (a System), registers written at chosen cycles.  At 40 MHz a Tcy
 // is 100 ns; the bus runs at 1 Mbit/s, so one bit is 10 Tcy.
-#include "system.h"
+#include "mcu/system.h"
 #include "pic18/sfr_map.h"
 
 #include <gtest/gtest.h>

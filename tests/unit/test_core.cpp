@@ -1,5 +1,5 @@
-#include "core.h"
-#include "fiber.h"
+#include "kernel/core.h"
+#include "kernel/fiber.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "recorder.h"
+#include "io/recorder.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

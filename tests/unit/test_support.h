@@ -2,7 +2,7 @@
 // test at chosen cycles.
 #pragma once
 
-#include "mcu.h"
+#include "mcu/mcu.h"
 #include "pic18/sfr_map.h"
 
 namespace pic18::test {

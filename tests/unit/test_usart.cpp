@@ -1,7 +1,7 @@
 // The USART at register level: baud, frame timing, TXIF/TRMT, 9-bit, the
 // two-deep FIFO, OERR and FERR, against a bit-level far end.
-#include "recorder.h"
-#include "serial_line.h"
+#include "io/recorder.h"
+#include "io/serial_line.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>

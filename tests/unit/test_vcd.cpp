@@ -1,4 +1,4 @@
-#include "vcd.h"
+#include "io/vcd.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

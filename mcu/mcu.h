@@ -2,18 +2,18 @@
 // USART and CAN module, and the firmware instance running on its own fiber.
 #pragma once
 
-#include "adc.h"
-#include "can_module.h"
-#include "core.h"
-#include "fiber.h"
-#include "firmware.h"
-#include "interrupts.h"
-#include "ports.h"
-#include "sfr_bus.h"
-#include "timer0.h"
-#include "timer1.h"
-#include "timer2.h"
-#include "usart.h"
+#include "periph/adc.h"
+#include "periph/can_module.h"
+#include "kernel/core.h"
+#include "kernel/fiber.h"
+#include "kernel/firmware.h"
+#include "periph/interrupts.h"
+#include "periph/ports.h"
+#include "kernel/sfr_bus.h"
+#include "periph/timer0.h"
+#include "periph/timer1.h"
+#include "periph/timer2.h"
+#include "periph/usart.h"
 
 #include <memory>
 #include <optional>

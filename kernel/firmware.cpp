@@ -1,4 +1,4 @@
-#include "firmware.h"
+#include "kernel/firmware.h"
 
 #include <dlfcn.h>
 #include <elf.h>

@@ -1,4 +1,4 @@
-#include "mcu.h"
+#include "mcu/mcu.h"
 
 #include <cmath>
 

@@ -4,8 +4,8 @@
 // are deterministic whatever the host does.
 #pragma once
 
-#include "bus.h"
-#include "mcu.h"
+#include "can/bus.h"
+#include "mcu/mcu.h"
 
 #include <memory>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "fiber.h"
+#include "kernel/fiber.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -8,7 +8,7 @@
 // runner (usart_pty.h).
 #pragma once
 
-#include "mcu.h"
+#include "mcu/mcu.h"
 
 #include <cstdint>
 #include <deque>

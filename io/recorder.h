@@ -2,8 +2,8 @@
 // writer and the pulse tables; and the voltage of an analog net over time.
 #pragma once
 
-#include "analog.h"
-#include "pin.h"
+#include "kernel/analog.h"
+#include "kernel/pin.h"
 
 #include <cstdint>
 #include <iosfwd>

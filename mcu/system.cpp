@@ -1,4 +1,4 @@
-#include "system.h"
+#include "mcu/system.h"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
-#include "recorder.h"
+#include "io/recorder.h"
 
-#include "vcd.h"
+#include "io/vcd.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "serial_line.h"
+#include "io/serial_line.h"
 
 #include <cmath>
 #include <stdexcept>

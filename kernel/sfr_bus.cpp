@@ -1,4 +1,4 @@
-#include "sfr_bus.h"
+#include "kernel/sfr_bus.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "usart_pty.h"
+#include "io/usart_pty.h"
 
 #include <cerrno>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "pin.h"
+#include "kernel/pin.h"
 
 namespace pic18 {
 

@@ -1,4 +1,4 @@
-#include "analog.h"
+#include "kernel/analog.h"
 
 namespace pic18 {
 

@@ -6,7 +6,7 @@
 // enters simulated time at the boundary after it arrived (docs/decisions.md).
 #pragma once
 
-#include "serial_line.h"
+#include "io/serial_line.h"
 
 #include <string>
 #include <vector>

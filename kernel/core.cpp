@@ -1,4 +1,4 @@
-#include "core.h"
+#include "kernel/core.h"
 
 #include <algorithm>
 
