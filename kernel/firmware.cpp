@@ -1,8 +1,9 @@
 #include "kernel/firmware.h"
 
 #include <dlfcn.h>
-#include <elf.h>
+#include <link.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -15,36 +16,47 @@ namespace {
 
 [[noreturn]] void fail(const std::string &path, const std::string &why) { throw FirmwareError(path + ": " + why); }
 
-// The checks dlopen would make, with reasons a user understands.
-void check_elf(const std::string &path, const std::vector<char> &b) {
-    if (b.size() < sizeof(Elf64_Ehdr) || std::memcmp(b.data(), ELFMAG, SELFMAG) != 0)
-        fail(path, "not a firmware file (not an ELF shared object; build it with pic18-cc)");
-    Elf64_Ehdr h;
-    std::memcpy(&h, b.data(), sizeof h);
-    if (h.e_ident[EI_CLASS] != ELFCLASS64)
-        fail(path, "not a firmware file for this simulator (32-bit ELF; build it with pic18-cc for the host)");
-#if defined(__x86_64__)
-    constexpr unsigned kHostMachine = EM_X86_64;
-#elif defined(__aarch64__)
-    constexpr unsigned kHostMachine = EM_AARCH64;
-#endif
-    if (h.e_machine != kHostMachine)
-        fail(path, "built for another architecture (ELF machine " + std::to_string(h.e_machine) +
-                       "); build it with pic18-cc on this host");
-    if (h.e_type != ET_DYN)
-        fail(path, "not a shared object (an executable or object file?); build it with pic18-cc");
+// Far more than any firmware built for a 32 KiB part; a bound, so that a
+// wrong path (a disk image, /dev/zero) is refused instead of read forever.
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+std::vector<char> read_file(const std::string &path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
+        fail(path, std::string("cannot open: ") + std::strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        fail(path, "is a directory, not a firmware file");
+    if (!S_ISREG(st.st_mode))
+        fail(path, "not a regular file (a device, pipe or socket?), not a firmware file");
+    if (static_cast<std::uintmax_t>(st.st_size) > kMaxFileBytes)
+        fail(path, "too large for a firmware file (" + std::to_string(st.st_size) + " bytes)");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        fail(path, std::string("cannot open: ") + std::strerror(errno));
+    return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The marker the pass leaves, read from the file: a shared object without it
+// is refused before dlopen could run its constructors.
+void check_marker(const ElfImage &elf) {
+    std::optional<std::vector<char>> raw = elf.dynamic_object("__pic18_pass_info", 2 * sizeof(uint32_t));
+    uint32_t magic = 0, abi = 0;
+    if (raw) {
+        std::memcpy(&magic, raw->data(), sizeof magic);
+        std::memcpy(&abi, raw->data() + sizeof magic, sizeof abi);
+    }
+    if (magic != PIC18_PASS_MAGIC)
+        fail(elf.path(), "not a pic18sim firmware: it was not compiled with the pic18sim pass (use pic18-cc)");
+    if (abi != PIC18_ABI_VERSION)
+        fail(elf.path(), "built for firmware ABI " + std::to_string(abi) + ", this simulator speaks " +
+                             std::to_string(PIC18_ABI_VERSION) + "; rebuild it");
 }
 
 } // namespace
 
 std::shared_ptr<const FirmwareImage> FirmwareImage::load(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        fail(path, std::string("cannot open: ") + std::strerror(errno));
-    auto img = std::make_shared<FirmwareImage>();
-    img->path_ = path;
-    img->bytes_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    check_elf(path, img->bytes_);
+    auto img = std::make_shared<FirmwareImage>(ElfImage(path, read_file(path)));
+    check_marker(img->elf());
     FirmwareInstance probe(img); // resolves every entry point once, so errors show at load time
     return img;
 }
@@ -78,19 +90,41 @@ FirmwareInstance::FirmwareInstance(std::shared_ptr<const FirmwareImage> image) :
 void FirmwareInstance::resolve_entry_points() {
     const std::string &path = image_->path();
 
-    info_ = static_cast<const pic18_pass_info *>(symbol("__pic18_pass_info", false));
-    if (!info_ || info_->magic != PIC18_PASS_MAGIC)
-        fail(path, "not a pic18sim firmware: it was not compiled with the pic18sim pass (use pic18-cc)");
-    if (info_->abi_version != PIC18_ABI_VERSION)
-        fail(path, "built for firmware ABI " + std::to_string(info_->abi_version) + ", this simulator speaks " +
-                       std::to_string(PIC18_ABI_VERSION) + "; rebuild it");
+    // check_marker has read the marker from the file already.
+    info_ = static_cast<const pic18_pass_info *>(symbol("__pic18_pass_info", true));
+    area_ = static_cast<pic18_rt_area *>(symbol("__pic18_rt", true));
     clock_ = static_cast<pic18_clock *>(symbol("__pic18_clock", true));
-    rt_slot_ = static_cast<const pic18_rt **>(symbol("__pic18_rt", true));
+    if (reinterpret_cast<uintptr_t>(area_) % PIC18_RT_PAGE != 0 || clock_ != &area_->clock)
+        fail(path, "its runtime area is not laid out as this simulator's (not linked with its runtime stub?)");
     main_ = reinterpret_cast<Entry>(symbol("__pic18_main", false));
     if (!main_)
         fail(path, "the firmware has no main()");
     isr_high_ = reinterpret_cast<Entry>(symbol("__pic18_isr_high", false));
     isr_low_ = reinterpret_cast<Entry>(symbol("__pic18_isr_low", false));
+}
+
+void FirmwareInstance::install(const pic18_rt *rt) {
+    long page = sysconf(_SC_PAGESIZE);
+    if (page <= 0 || PIC18_RT_PAGE % page != 0)
+        fail(image_->path(), "this host's page size (" + std::to_string(page) + ") does not divide the runtime's " +
+                                 std::to_string(PIC18_RT_PAGE));
+    if (mprotect(area_, PIC18_RT_PAGE, PROT_READ | PROT_WRITE) != 0)
+        fail(image_->path(), std::string("mprotect: ") + std::strerror(errno));
+    area_->rt = rt;
+    if (mprotect(area_, PIC18_RT_PAGE, PROT_READ) != 0 || mprotect(area_->guard, PIC18_RT_PAGE, PROT_NONE) != 0)
+        fail(image_->path(), std::string("mprotect: ") + std::strerror(errno));
+}
+
+bool FirmwareInstance::in_runtime_area(uintptr_t address) const {
+    auto base = reinterpret_cast<uintptr_t>(area_);
+    return address >= base && address - base < sizeof(pic18_rt_area);
+}
+
+std::optional<std::string> FirmwareInstance::function_at(uintptr_t pc) const {
+    link_map *map = nullptr;
+    if (dlinfo(handle_, RTLD_DI_LINKMAP, &map) != 0 || pc < map->l_addr)
+        return std::nullopt;
+    return image_->elf().function_at(pc - map->l_addr);
 }
 
 FirmwareInstance::~FirmwareInstance() { release(); }

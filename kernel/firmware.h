@@ -4,9 +4,11 @@
 // number of instances of one firmware can run in one process.
 #pragma once
 
+#include "kernel/elf_image.h"
 #include "pic18_abi.h"
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,14 +22,16 @@ public:
 
 class FirmwareImage {
 public:
-    // Reads and checks the file; throws FirmwareError with a one-line reason.
+    // Reads and checks the file (its ELF structure and the pass's marker,
+    // before any of it is mapped); throws FirmwareError with a one-line reason.
     static std::shared_ptr<const FirmwareImage> load(const std::string &path);
-    const std::string &path() const { return path_; }
-    const std::vector<char> &bytes() const { return bytes_; }
+    explicit FirmwareImage(ElfImage elf) : elf_(std::move(elf)) {}
+    const std::string &path() const { return elf_.path(); }
+    const std::vector<char> &bytes() const { return elf_.bytes(); }
+    const ElfImage &elf() const { return elf_; }
 
 private:
-    std::string path_;
-    std::vector<char> bytes_;
+    ElfImage elf_;
 };
 
 class FirmwareInstance {
@@ -42,7 +46,14 @@ public:
     const FirmwareImage &image() const { return *image_; }
     pic18_clock *clock() const { return clock_; }
     const pic18_pass_info &info() const { return *info_; }
-    void install(const pic18_rt *rt) { *rt_slot_ = rt; }
+    // Points the firmware at its runtime table, then makes that pointer's
+    // page read-only and the page after the clock inaccessible.
+    void install(const pic18_rt *rt);
+    // Whether a host address lies in the simulator's pages inside the
+    // firmware (struct pic18_rt_area).
+    bool in_runtime_area(uintptr_t address) const;
+    // The firmware function holding a host code address, if it is known.
+    std::optional<std::string> function_at(uintptr_t pc) const;
     Entry main() const { return main_; }
     Entry isr_high() const { return isr_high_; }
     Entry isr_low() const { return isr_low_; }
@@ -56,7 +67,7 @@ private:
     void *handle_ = nullptr;
     int fd_ = -1;
     pic18_clock *clock_ = nullptr;
-    const pic18_rt **rt_slot_ = nullptr;
+    pic18_rt_area *area_ = nullptr;
     const pic18_pass_info *info_ = nullptr;
     Entry main_ = nullptr, isr_high_ = nullptr, isr_low_ = nullptr;
 };

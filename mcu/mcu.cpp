@@ -1,6 +1,7 @@
 #include "mcu/mcu.h"
 
 #include <cmath>
+#include <optional>
 
 namespace pic18 {
 
@@ -36,7 +37,7 @@ Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
     firmware_->install(&rt_);
     irq_.set_isr(Vector::High, firmware_->isr_high());
     irq_.set_isr(Vector::Low, firmware_->isr_low());
-    fiber_ = std::make_unique<Fiber>([this] { fiber_body(); });
+    fiber_ = std::make_unique<Fiber>([this] { fiber_body(); }, config_.stack_bytes);
     core_.set_window_yield([](void *self) { static_cast<Mcu *>(self)->fiber_->yield(); }, this);
 }
 
@@ -111,8 +112,30 @@ void Mcu::run_until(uint64_t cycle) {
     if (core_.now() >= cycle)
         return;
     core_.set_window_end(cycle);
-    fiber_->resume();
+    try {
+        fiber_->resume();
+    } catch (const FiberFault &f) {
+        fault_ = describe(f);
+    }
     check_fault();
+}
+
+// What a signal on the firmware's fiber means, in the firmware's terms.
+std::string Mcu::describe(const FiberFault &f) const {
+    std::string what = f.what();
+    if (f.stack_overflow)
+        what = "stack overflow: the firmware used all of its " + std::to_string(fiber_->stack_bytes() / 1024) +
+               " KiB host stack (unbounded recursion?)";
+    else if (firmware_->in_runtime_area(f.address))
+        what = "the firmware wrote over the simulator's runtime data (an array overrun?)";
+    std::optional<std::string> fn = firmware_->function_at(f.pc);
+    if (!fn)
+        return what;
+    if (*fn == "__pic18_main")
+        return what + " (in main)";
+    if (*fn == "__pic18_isr_high" || *fn == "__pic18_isr_low")
+        return what + " (in the " + (*fn == "__pic18_isr_high" ? "high" : "low") + "-priority interrupt routine)";
+    return what + " (in " + *fn + ")";
 }
 
 void Mcu::check_fault() {
@@ -122,8 +145,10 @@ void Mcu::check_fault() {
         fault_ = usart_.fault();
     if (fault_.empty() && !can_.fault().empty())
         fault_ = can_.fault();
-    if (!fault_.empty())
-        throw SimError(config_.name + ": firmware fault at cycle " + std::to_string(core_.now()) + ": " + fault_);
+    if (!fault_.empty() && !fault_report_)
+        fault_report_.emplace(config_.name, core_.now(), fault_);
+    if (fault_report_)
+        throw *fault_report_;
 }
 
 } // namespace pic18

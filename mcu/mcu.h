@@ -26,10 +26,26 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The firmware did something the part cannot survive or the simulator cannot
+// model: a bad access, a division by zero, a stack overflow, an interrupt
+// with no ISR.  The MCU stops at `cycle`; the others can still report.
+class FirmwareFault : public SimError {
+public:
+    FirmwareFault(std::string mcu_, uint64_t cycle_, std::string what_)
+        : SimError(mcu_ + ": firmware fault at cycle " + std::to_string(cycle_) + ": " + what_), mcu(std::move(mcu_)),
+          cycle(cycle_), what_happened(std::move(what_)) {}
+    std::string mcu;
+    uint64_t cycle;
+    std::string what_happened;
+};
+
 struct McuConfig {
     std::string name = "mcu0";
     double fosc_hz = 40e6; // 10 MHz crystal, HS-PLL
     bool spin_fast_forward = true;
+    // The host stack the firmware (and the simulator code it calls) runs
+    // on; host frames are far larger than the PIC18's 31-level stack.
+    std::size_t stack_bytes = Fiber::kDefaultStackBytes;
 };
 
 class Mcu {
@@ -43,9 +59,11 @@ public:
     uint64_t tcy_ps() const { return tcy_ps_; }
     uint64_t now() const { return core_.now(); }
 
-    // Run firmware and peripherals up to `cycle`.  Throws SimError when the
-    // firmware faulted (a bad pointer access, an interrupt with no ISR).
+    // Run firmware and peripherals up to `cycle`.  Throws FirmwareFault when
+    // the firmware faulted, then and on every later call.
     void run_until(uint64_t cycle);
+    // The fault that stopped this MCU, if one did.
+    const FirmwareFault *fault() const { return fault_report_ ? &*fault_report_ : nullptr; }
     bool main_returned() const { return main_returned_; }
     uint64_t main_returned_at() const { return main_returned_at_; }
     uint64_t spin_skipped_cycles() const { return spin_skipped_; }
@@ -74,6 +92,7 @@ private:
     [[noreturn]] static void rt_fault(void *ctx, const char *message);
     void fiber_body();
     void check_fault();
+    std::string describe(const FiberFault &f) const;
 
     McuConfig config_;
     uint64_t tcy_ps_;
@@ -92,6 +111,7 @@ private:
     CanModule can_;
     std::unique_ptr<Fiber> fiber_;
     std::string fault_;
+    std::optional<FirmwareFault> fault_report_;
     bool main_returned_ = false;
     uint64_t main_returned_at_ = 0;
     uint64_t spin_skipped_ = 0;

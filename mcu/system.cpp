@@ -37,11 +37,30 @@ uint64_t System::window_end(uint64_t cycle) {
     return std::min(end, std::max(now_ + 1, mcus_.front()->can().to_cycle(can_->next_event_time())));
 }
 
+// The MCUs after the faulted one in this window still reach the fault's
+// cycle, so that every output of the run covers the same time.
+void System::finish_window_after_fault(std::size_t faulted, uint64_t cycle) {
+    for (std::size_t j = faulted + 1; j < mcus_.size(); ++j) {
+        try {
+            mcus_[j]->run_until(cycle);
+        } catch (const FirmwareFault &) {
+            // The first fault is the one reported; this MCU stopped at its own.
+        }
+    }
+    now_ = std::max(now_, cycle);
+}
+
 void System::run_until(uint64_t cycle) {
     while (now_ < cycle) {
         uint64_t end = window_end(cycle);
-        for (auto &m : mcus_)
-            m->run_until(end);
+        for (std::size_t i = 0; i < mcus_.size(); ++i) {
+            try {
+                mcus_[i]->run_until(end);
+            } catch (const FirmwareFault &f) {
+                finish_window_after_fault(i, f.cycle);
+                throw;
+            }
+        }
         now_ = end;
         if (!can_)
             continue;

@@ -30,11 +30,14 @@ public:
     can::Bus &enable_can(uint64_t bit_ns);
     can::Bus *can_bus() { return can_.get(); }
 
-    // Run every MCU to `cycle` (all MCUs share one Fosc).
+    // Run every MCU to `cycle` (all MCUs share one Fosc).  When one's
+    // firmware faults, the others are brought to the fault's cycle, now()
+    // becomes it, and the FirmwareFault is rethrown.
     void run_until(uint64_t cycle);
 
 private:
     uint64_t window_end(uint64_t cycle);
+    void finish_window_after_fault(std::size_t faulted, uint64_t cycle);
 
     std::vector<std::unique_ptr<Mcu>> mcus_;
     std::unique_ptr<can::Bus> can_;

@@ -131,6 +131,17 @@ void sleep_until_or_stopped(std::chrono::steady_clock::time_point when) {
     }
 }
 
+// Every MCU whose firmware faulted, one line each; true if any did.
+bool report_faults(System &sys) {
+    bool any = false;
+    for (const auto &m : sys.mcus())
+        if (const FirmwareFault *f = m->fault()) {
+            std::cerr << "pic18sim: " << f->what() << "\n";
+            any = true;
+        }
+    return any;
+}
+
 int run(const RunnerOptions &o) {
     System sys;
     for (std::size_t i = 0; i < o.firmware.size(); ++i) {
@@ -148,15 +159,20 @@ int run(const RunnerOptions &o) {
     auto t0 = std::chrono::steady_clock::now();
     // Window by window: bytes from the host enter at a boundary, and the
     // paced run sleeps there until the wall clock catches up.
-    while (sys.now() < end && !g_stop_requested) {
-        uint64_t next = std::min(end, sys.now() + System::kDefaultWindow);
-        sys.run_until(next);
-        if (link.pty)
-            link.pty->exchange(*link.line);
-        if (pace > 0)
-            sleep_until_or_stopped(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                            std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace)));
+    try {
+        while (sys.now() < end && !g_stop_requested) {
+            uint64_t next = std::min(end, sys.now() + System::kDefaultWindow);
+            sys.run_until(next);
+            if (link.pty)
+                link.pty->exchange(*link.line);
+            if (pace > 0)
+                sleep_until_or_stopped(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace)));
+        }
+    } catch (const FirmwareFault &) {
+        // The run ends at the fault; its outputs are still written below.
     }
+    bool faulted = report_faults(sys);
     uint64_t cycles = sys.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (vcd)
@@ -175,7 +191,7 @@ int run(const RunnerOptions &o) {
         print_json_summary(std::cout, sys, fig);
     else
         print_text_summary(std::cout, sys, fig);
-    return 0;
+    return faulted ? 1 : 0;
 }
 
 } // namespace

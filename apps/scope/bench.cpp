@@ -104,16 +104,21 @@ void Bench::command(uint64_t cycle) {
 }
 
 // The first packets go one period in, once the slaves are on the bus.
-void Bench::run(uint64_t end) {
+uint64_t Bench::run(uint64_t end) {
     uint64_t period = 20 * rig_->cycles_per_ms();
-    while (rig_->now() < end) {
-        uint64_t t = rig_->now();
-        if (commanding_ && t > 0 && t % period == 0)
-            command(t);
-        rig_->run_until(std::min(end, (t / period + 1) * period));
+    try {
+        while (rig_->now() < end) {
+            uint64_t t = rig_->now();
+            if (commanding_ && t > 0 && t % period == 0)
+                command(t);
+            rig_->run_until(std::min(end, (t / period + 1) * period));
+        }
+    } catch (const pic18::FirmwareFault &) {
+        end = rig_->now(); // the outputs cover the run up to the fault
     }
     for (pic18::AnalogRecorder &r : nets_)
         r.finish(end);
+    return end;
 }
 
 } // namespace scope

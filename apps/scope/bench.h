@@ -37,7 +37,9 @@ public:
 
     // Runs to `end` in the master's 20 ms periods; the analog recorders are
     // finished there.
-    void run(uint64_t end);
+    // Runs to `end`, or to the cycle a firmware faulted at; returns the
+    // cycle reached.
+    uint64_t run(uint64_t end);
 
     pic18::SlaveRig &rig() { return *rig_; }
     int units() const { return rig_->units(); }

@@ -217,6 +217,18 @@ void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
                     format_seconds(o.from).c_str(), format_seconds(o.to).c_str());
 }
 
+// Every unit whose firmware faulted, one line each; true if any did.
+bool report_faults(Bench &b) {
+    bool any = false;
+    for (int u = 0; u < b.units(); ++u)
+        if (const pic18::FirmwareFault *f = b.rig().unit(u).mcu().fault()) {
+            std::fflush(stdout);
+            std::cerr << "scope: " << f->what() << std::endl;
+            any = true;
+        }
+    return any;
+}
+
 int run(const ScopeOptions &o) {
     auto vcd = open_output(o.vcd_path);
     auto png = open_output(o.png_path);
@@ -224,9 +236,9 @@ int run(const ScopeOptions &o) {
     Bench b(o);
     uint64_t tcy_ps = b.rig().mcu().tcy_ps();
     uint64_t end = std::max<uint64_t>(1, to_cycles(o.seconds, tcy_ps));
+    end = std::max<uint64_t>(1, b.run(end));
     uint64_t begin = std::min(end - 1, to_cycles(o.from, tcy_ps));
     Window w{begin, std::clamp(to_cycles(o.to, tcy_ps), begin + 1, end)};
-    b.run(end);
     double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     print_header(o, b, end, w);
     print_table(b, static_cast<double>(tcy_ps) * 1e-6);
@@ -241,7 +253,7 @@ int run(const ScopeOptions &o) {
     print_pwm_in_short(b, static_cast<double>(tcy_ps) * 1e-6);
     print_units_in_short(b);
     std::printf("wall time %.3f s, real-time factor %.2f\n", wall_s, o.seconds / wall_s);
-    return 0;
+    return report_faults(b) ? 1 : 0;
 }
 
 } // namespace

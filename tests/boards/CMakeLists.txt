@@ -78,3 +78,5 @@ if(TARGET slave)
   set_tests_properties(cli_scope_slave_default_board cli_scope_slave_deterministic cli_scope_robot
                        cli_scope_robot_unit0 cli_scope_robot_deterministic PROPERTIES LABELS "cli;timing")
 endif()
+# A slave firmware that faults: exit 1, the fault named, the outputs written.
+scope_test(firmware_fault ${scope_check} fault ${scope} ${PROJECT_BINARY_DIR}/tests/cli/cli_fault_div0.so)

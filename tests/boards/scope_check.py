@@ -218,11 +218,33 @@ def window(scope, fw):
     print(f"ok: VCD from #{stamps[0]} to #{stamps[-1]}, table over the whole run")
 
 
+def firmware_fault(scope, fw):
+    """A slave firmware that faults (tests/cli/fw/fault.c: a division by
+    zero after 20 Timer0 toggles of 256 Tcy, so after 5120 Tcy): exit 1, one
+    line naming the unit, the cycle and the fault, and the table and the VCD
+    still written up to it."""
+    with tempfile.TemporaryDirectory() as tmp:
+        vcd = os.path.join(tmp, "f.vcd")
+        r = subprocess.run([scope, "--firmware", fw, "--seconds", "0.01", "--vcd", vcd, "--trace", "RC0"],
+                           capture_output=True, text=True, timeout=600)
+        m = re.fullmatch(r"scope: slave: firmware fault at cycle (\d+): integer division by zero.*\n", r.stderr)
+        if r.returncode != 1 or not m:
+            fail(f"exit {r.returncode}, stderr {r.stderr!r}")
+        cycle = int(m.group(1))
+        if cycle < 5120 or f"simulated {cycle} Tcy" not in r.stdout:
+            fail(f"fault at {cycle}; the table says {r.stdout[:300]!r}")
+        with open(vcd) as f:
+            times = [int(line[1:]) for line in f if line.startswith("#")]
+        if not times or max(times) > cycle:
+            fail(f"VCD times {times[:3]}..{times[-3:]} past the fault at {cycle}")
+    print("ok:", r.stderr.strip())
+
+
 def main():
     check, scope, args = sys.argv[1], sys.argv[2], sys.argv[3:]
     checks = {"help": help_lists_everything, "table": table_has_three_channels, "png": png_decodes,
               "vcd": vcd_declares, "deterministic": deterministic, "slave": slave_default_board, "robot": robot,
-              "robot-unit0": robot_unit0_is_the_slave_board, "window": window}
+              "robot-unit0": robot_unit0_is_the_slave_board, "window": window, "fault": firmware_fault}
     if check not in checks:
         fail(f"unknown check {check}")
     checks[check](scope, *args)

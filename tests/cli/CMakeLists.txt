@@ -38,6 +38,14 @@ cli_test(missing_file error ${sim} 1 "nope.so: cannot open" ${CMAKE_CURRENT_BINA
 cli_test(text_file error ${sim} 1 "not an ELF shared object" ${CMAKE_CURRENT_SOURCE_DIR}/not_firmware.c --cycles 10)
 cli_test(without_pass error ${sim} 1 "not compiled with the pic18sim pass"
           $<TARGET_FILE:cli_not_firmware> --cycles 10)
+# A firmware cut short (its segments end past the file), a directory, a device.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/truncated.so
+  COMMAND head -c 6000 ${fil}/fil_t0_toggle.so > ${CMAKE_CURRENT_BINARY_DIR}/truncated.so
+  DEPENDS fil_t0_toggle)
+add_custom_target(cli_truncated_firmware ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/truncated.so)
+cli_test(truncated_file error ${sim} 1 "truncated.so: truncated or damaged" ${CMAKE_CURRENT_BINARY_DIR}/truncated.so --cycles 10)
+cli_test(directory error ${sim} 1 "/tmp: is a directory, not a firmware file" /tmp --cycles 10)
+cli_test(device error ${sim} 1 "/dev/zero: not a regular file" /dev/zero --cycles 10)
 cli_test(foreign_arch error ${sim} 1 "built for another architecture" ${CMAKE_CURRENT_BINARY_DIR}/aarch64.o --cycles 10)
 cli_test(summary summary ${sim} ${fil}/fil_t0_toggle.so)
 cli_test(demo_summary summary ${sim} ${PROJECT_BINARY_DIR}/firmware/demo.so)
@@ -78,3 +86,18 @@ cli_test(can_log_without_bus error ${sim} 2 "--can-fault and --can-log need --ca
 cli_test(can_bad_bitrate error ${sim} 2 "--can-bitrate wants 1000 to 1000000 bit/s"
           ${fil}/fil_can_tx.so --cycles 10 --can-bitrate 3e6)
 cli_test(can_without_bus error ${sim} 1 "no CAN bus is attached" ${fil}/fil_can_tx.so --cycles 100000)
+
+# Firmware faults (tests/cli/fw/fault.c): exit 1 with the MCU, the cycle and
+# what happened; the outputs still written.
+foreach(kind NULL DIV0 RECURSION OVERRUN)
+  string(TOLOWER ${kind} lower)
+  pic18_add_firmware(cli_fault_${lower} SOURCES fw/fault.c DEFINES FAULT_${kind})
+endforeach()
+set(fw ${CMAKE_CURRENT_BINARY_DIR})
+cli_test(fault_null fault ${sim} "mcu0: .*null pointer access \\(address 0x0\\) \\(in (fault|main)\\)" ${fw}/cli_fault_null.so)
+cli_test(fault_div0 fault ${sim} "mcu0: .*integer division by zero \\(in (fault|main)\\)" ${fw}/cli_fault_div0.so)
+cli_test(fault_recursion fault ${sim} "mcu0: .*stack overflow: the firmware used all of its 512 KiB host stack"
+         ${fw}/cli_fault_recursion.so)
+cli_test(fault_overrun fault ${sim} "mcu0: .*(runtime data|access to unmapped memory)" ${fw}/cli_fault_overrun.so)
+# The second of two MCUs faults; the first's trace is still written.
+cli_test(fault_second_mcu fault ${sim} "mcu1: .*null pointer access" ${fil}/fil_t0_toggle.so ${fw}/cli_fault_null.so)

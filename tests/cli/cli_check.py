@@ -195,11 +195,53 @@ def bus_off_survives_reconnection(sim, tx, rx):
     print("ok:", can)
 
 
+def vcd_changes(path):
+    """The (time in ps, signal id, value) changes of a VCD file."""
+    out, t = [], 0
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line.startswith("#"):
+                t = int(line[1:])
+            elif line[:1] in "01" and len(line) > 1 and t > 0:
+                out.append((t, line[1:], line[0]))
+    return out
+
+
+def firmware_fault(sim, pattern, *firmware):
+    """A firmware fault ends the run with exit 1 and one line naming the MCU,
+    the cycle and the fault; the VCD and the JSON summary still cover the run
+    up to that cycle. The fault firmware (tests/cli/fw/fault.c) toggles RC0
+    every 256 Tcy (Timer0, 8-bit, 1:1) and faults after its 20th toggle, so
+    the fault comes after 20 x 256 = 5120 Tcy."""
+    with tempfile.TemporaryDirectory() as tmp:
+        vcd = os.path.join(tmp, "run.vcd")
+        r = run([sim, *firmware, "--cycles", "2000000", "--vcd", vcd, "--trace", "RC0", "--json"])
+        if r.returncode != 1:
+            fail(f"exit {r.returncode}, wanted 1; stderr: {r.stderr!r}")
+        m = re.search(r"^pic18sim: (mcu\d+): firmware fault at cycle (\d+): (.*)$", r.stderr, re.M)
+        if not m or not re.search(pattern, m.group(0)):
+            fail(f"no fault line matching {pattern!r} in {r.stderr!r}")
+        cycle = int(m.group(2))
+        if not 5120 <= cycle < 2000000:
+            fail(f"fault at cycle {cycle}, wanted after the 20 toggles (5120 Tcy)")
+        summary = json.loads(r.stdout)
+        if summary["cycles"] != cycle or len(summary["mcus"]) != len(firmware):
+            fail(f"summary covers {summary['cycles']} cycles of {len(summary['mcus'])} MCUs, wanted {cycle}")
+        changes = vcd_changes(vcd)
+        tcy_ps = 100000  # 40 MHz
+        if len(changes) < 20 * len(firmware) or changes[-1][0] > cycle * tcy_ps:
+            fail(f"VCD has {len(changes)} changes, the last at {changes[-1][0] if changes else None} ps")
+        print("ok:", m.group(0), "|", len(changes), "VCD changes")
+
+
 def main():
     check, sim, *args = sys.argv[1:]
     if check == "error":
         code, pattern, *rest = args
         expect_error(sim, int(code), pattern, *rest)
+    elif check == "fault":
+        firmware_fault(sim, *args)
     elif check == "spin-ff":
         same_with_and_without_ff(sim, args[0])
     elif check == "deterministic":

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -83,4 +85,61 @@ TEST(Fiber, ResumeAndYieldAlternate) {
     f.resume();
     f.resume();
     EXPECT_EQ(log, (std::vector<int>{0, 100, 1, 2}));
+}
+
+// A fault in code outside the simulator's program (here the C library's
+// memset, as a firmware's struct copy would be) ends the fiber; resume()
+// reports it on the scheduler's side, and the fiber cannot run again.
+TEST(Fiber, FaultOutsideTheProgramEndsTheFiber) {
+    Fiber f([] {
+        void *(*volatile libc_memset)(void *, int, std::size_t) = &std::memset; // a call, never inlined
+        libc_memset(reinterpret_cast<void *>(0x10), 0, 64);
+        for (;;)
+            ;
+    });
+    try {
+        f.resume();
+        FAIL() << "no fault";
+    } catch (const FiberFault &e) {
+        EXPECT_EQ(e.signo, SIGSEGV);
+        EXPECT_FALSE(e.stack_overflow);
+        EXPECT_STREQ(e.what(), "null pointer access (address 0x10)");
+    }
+    EXPECT_FALSE(f.running());
+    EXPECT_THROW(f.resume(), std::logic_error);
+}
+
+// Unbounded recursion reaches the guard page below the stack, whatever code
+// it is in, and is reported as a stack overflow.
+int deeper(volatile int *depth) {
+    volatile char frame[256];
+    frame[0] = static_cast<char>(++*depth);
+    return deeper(depth) + frame[0];
+}
+
+TEST(Fiber, RecursionHitsTheGuardPage) {
+    volatile int depth = 0;
+    Fiber f([&] { deeper(&depth); }, 64 * 1024);
+    try {
+        f.resume();
+        FAIL() << "no fault";
+    } catch (const FiberFault &e) {
+        EXPECT_TRUE(e.stack_overflow);
+    }
+    // 64 KiB of frames of at least 256 bytes: at most 256 calls deep.
+    EXPECT_GT(depth, 10);
+    EXPECT_LE(depth, 256);
+}
+
+// A fault in the simulator's own code is a bug: it keeps its default action.
+TEST(FiberDeathTest, FaultInTheSimulatorIsNotCaught) {
+    EXPECT_DEATH(
+        {
+            Fiber f([] {
+                int *volatile nowhere = nullptr;
+                *nowhere = 1;
+            });
+            f.resume();
+        },
+        "");
 }

@@ -18,7 +18,7 @@
 
 #include <stdint.h>
 
-#define PIC18_ABI_VERSION 1u
+#define PIC18_ABI_VERSION 2u
 #define PIC18_PASS_MAGIC 0x50313853u /* "S81P" */
 
 /* SFR space is modelled as the top of the 4 KiB data memory: 0xF00..0xFFF on
@@ -45,6 +45,20 @@ struct pic18_pass_info {
     const char *profile;  /* cost profile name, e.g. "xc8-pro" */
     uint32_t has_isr_high;
     uint32_t has_isr_low;
+};
+
+/* The simulator's own state inside a firmware, on pages of its own: the
+ * pointer to the runtime table (__pic18_rt, made read-only once the loader
+ * has installed it), the clock (__pic18_clock, written by firmware code) on
+ * the next page, and an inaccessible guard page after it.  A firmware array
+ * overrun into them faults instead of silently corrupting the simulation. */
+#define PIC18_RT_PAGE 4096
+struct pic18_rt_area {
+    const struct pic18_rt *rt;
+    uint8_t pad_rt[PIC18_RT_PAGE - sizeof(const struct pic18_rt *)];
+    struct pic18_clock clock;
+    uint8_t pad_clock[PIC18_RT_PAGE - sizeof(struct pic18_clock)];
+    uint8_t guard[PIC18_RT_PAGE];
 };
 
 /* Filled by the loader, one per firmware instance. */

@@ -6,21 +6,28 @@
 #include <stddef.h>
 
 #define EXPORT __attribute__((visibility("default")))
-/* Exported but not preemptible: the pass references the clock directly
- * (RIP-relative, no GOT load) on every cost segment. */
-#define EXPORT_DIRECT __attribute__((visibility("protected")))
+#define STR(x) STR_(x)
+#define STR_(x) #x
 
-EXPORT_DIRECT struct pic18_clock __pic18_clock = {0, 0};
-EXPORT const struct pic18_rt *__pic18_rt = NULL;
+/* Not static: the simulator writes it, which this file cannot see. */
+__attribute__((visibility("hidden"), aligned(PIC18_RT_PAGE))) struct pic18_rt_area __pic18_rt_area;
+/* Both names are exported as symbols inside the area.  The clock is
+ * protected (not preemptible): the pass references it directly (RIP-relative,
+ * no GOT load) on every cost segment. */
+__asm__(".globl __pic18_rt\n\t.type __pic18_rt, @object\n\t.size __pic18_rt, 8\n\t"
+        ".set __pic18_rt, __pic18_rt_area\n\t"
+        ".globl __pic18_clock\n\t.protected __pic18_clock\n\t.type __pic18_clock, @object\n\t"
+        ".size __pic18_clock, 16\n\t.set __pic18_clock, __pic18_rt_area + " STR(PIC18_RT_PAGE));
+
 EXPORT volatile uint8_t __pic18_sfr[PIC18_DATA_SIZE];
 
-uint8_t __pic18_sfr_read(uint16_t addr) { return __pic18_rt->read(__pic18_rt->ctx, addr); }
+uint8_t __pic18_sfr_read(uint16_t addr) { return __pic18_rt_area.rt->read(__pic18_rt_area.rt->ctx, addr); }
 
-void __pic18_sfr_write(uint16_t addr, uint8_t value) { __pic18_rt->write(__pic18_rt->ctx, addr, value); }
+void __pic18_sfr_write(uint16_t addr, uint8_t value) { __pic18_rt_area.rt->write(__pic18_rt_area.rt->ctx, addr, value); }
 
-void __pic18_sync(void) { __pic18_rt->sync(__pic18_rt->ctx); }
+void __pic18_sync(void) { __pic18_rt_area.rt->sync(__pic18_rt_area.rt->ctx); }
 
-void __pic18_spin(const struct pic18_spin_loop *loop) { __pic18_rt->spin(__pic18_rt->ctx, loop); }
+void __pic18_spin(const struct pic18_spin_loop *loop) { __pic18_rt_area.rt->spin(__pic18_rt_area.rt->ctx, loop); }
 
 /* Offset of p inside SFR space, or -1 when p points elsewhere. */
 static long sfr_offset(const volatile void *p) {
@@ -30,16 +37,16 @@ static long sfr_offset(const volatile void *p) {
 
 static void check_sfr(long off, uint32_t size) {
     if (off < (long)PIC18_SFR_FIRST || off + (long)size > (long)PIC18_DATA_SIZE)
-        __pic18_rt->fault(__pic18_rt->ctx, "pointer access to data memory outside SFR space");
+        __pic18_rt_area.rt->fault(__pic18_rt_area.rt->ctx, "pointer access to data memory outside SFR space");
     if (size != 1 && size != 2 && size != 4)
-        __pic18_rt->fault(__pic18_rt->ctx, "SFR access through a pointer of unsupported width");
+        __pic18_rt_area.rt->fault(__pic18_rt_area.rt->ctx, "SFR access through a pointer of unsupported width");
 }
 
 /* A pointer made from a PIC18 data address ((volatile char *)0xF80) is no
  * host address: stop with a clear fault instead of a segmentation fault. */
 static void check_host_pointer(const volatile void *p) {
     if ((uintptr_t)p < 0x10000u)
-        __pic18_rt->fault(__pic18_rt->ctx, "access through a pointer made from a PIC18 data address: "
+        __pic18_rt_area.rt->fault(__pic18_rt_area.rt->ctx, "access through a pointer made from a PIC18 data address: "
                                            "take the address of the register by name (&PORTB) instead");
 }
 
