@@ -21,7 +21,7 @@ struct LinkSpec {
     double length_m, mass_kg, com_m; // com: distance of the centre of mass from the joint
 };
 
-// Leg and sensor positions: system.md section 3 (DATA), from the manual.
+// Leg and sensor positions: the robot manual's slave program, part DATA.
 struct LegSpec {
     std::array<LinkSpec, 2> links{{{0.095, 0.450, 0.047}, {0.095, 0.450, 0.047}}};
     // Front-left, front-right, rear-left, rear-right (x, y) in mm.
