@@ -1,18 +1,14 @@
 // Command line of the pic18sim runner.
 #pragma once
 
+#include "pic18sim/cli.h"
+
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace pic18 {
-
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 struct RunnerOptions {
     std::vector<std::string> firmware;

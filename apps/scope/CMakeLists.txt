@@ -3,7 +3,7 @@
 # the unit tests.
 add_library(scopelib STATIC pwm_stats.cpp png.cpp font.cpp raster.cpp plot.cpp options.cpp bench.cpp)
 target_include_directories(scopelib PUBLIC ${PROJECT_SOURCE_DIR}/apps)
-target_link_libraries(scopelib PUBLIC pic18boards)
+target_link_libraries(scopelib PUBLIC pic18boards pic18cli PRIVATE fmt::fmt)
 target_compile_options(scopelib PRIVATE -Wall -Wextra)
 
 add_executable(scope main.cpp)

@@ -1,22 +1,17 @@
 #include "scope/options.h"
 
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace scope {
 
 namespace {
 
 // NaN unless the whole text is a number.
-double parse_number(const std::string &v) {
-    errno = 0;
-    char *end = nullptr;
-    double d = std::strtod(v.c_str(), &end);
-    return v.empty() || *end || errno ? std::nan("") : d;
-}
+double parse_number(const std::string &v) { return pic18::cli::number(v).value_or(std::nan("")); }
 
 double parse_seconds(const std::string &v) {
     double d = parse_number(v);
@@ -48,18 +43,6 @@ std::string known_signals() {
 bool is_signal_name(const std::string &name) {
     const auto &analog = analog_signal_names();
     return is_pin_name(name) || std::find(analog.begin(), analog.end(), name) != analog.end();
-}
-
-std::vector<std::string> split_list(const std::string &v) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    for (;;) {
-        std::size_t comma = v.find(',', start);
-        out.push_back(v.substr(start, comma - start));
-        if (comma == std::string::npos)
-            return out;
-        start = comma + 1;
-    }
 }
 
 void check_signals(const ScopeOptions &o) {
@@ -110,11 +93,7 @@ void finish(ScopeOptions &o, bool scu_given) {
 
 } // namespace
 
-std::string format_seconds(double s) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", s);
-    return buf;
-}
+std::string format_seconds(double s) { return fmt::format("{:g}", s); }
 
 const std::vector<std::string> &analog_signal_names() {
     static const std::vector<std::string> names{"AN0", "servo0", "servo1", "servo2", "FL", "FR", "RL", "RR"};
@@ -155,96 +134,43 @@ SignalName split_signal(const std::string &board, const std::string &signal) {
     return {unit, name};
 }
 
-ScopeOptions parse_options(const std::vector<std::string> &args) {
-    ScopeOptions o;
-    bool scu_given = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string &a = args[i];
-        auto value = [&]() -> const std::string & {
-            if (i + 1 >= args.size())
-                throw UsageError(a + " needs a value (see --help)");
-            return args[++i];
-        };
-        if (a == "--help" || a == "-h")
-            o.help = true;
-        else if (a == "--board")
-            o.board = parse_board(value());
-        else if (a == "--seconds")
-            o.seconds = parse_seconds(value());
-        else if (a == "--vcd")
-            o.vcd_path = value();
-        else if (a == "--png")
-            o.png_path = value();
-        else if (a == "--from")
-            o.from = parse_instant(a, value());
-        else if (a == "--to")
-            o.to = parse_instant(a, value());
-        else if (a == "--trace")
-            o.signals = split_list(value());
-        else if (a == "--firmware")
-            o.firmware = value();
-        else if (a == "--scu")
-            o.scu = parse_scu(value()), scu_given = true;
-        else if (a == "--no-spin-ff")
-            o.spin_fast_forward = false;
-        else
-            throw UsageError("unknown option '" + a + "' (see --help)");
-    }
-    if (!o.help)
-        finish(o, scu_given);
-    return o;
-}
+namespace {
 
-const char *usage_text() {
-    return R"(usage: scope [--board NAME] [--seconds S] [--from S] [--to S] [--vcd FILE]
+constexpr const char *kUsage = R"(usage: scope [--board NAME] [--seconds S] [--from S] [--to S] [--vcd FILE]
              [--png FILE] [--trace SIGNALS] [--firmware FILE] [--scu N]
              [--no-spin-ff]
+)";
 
-Runs a board for S seconds of simulated time, records the signals, prints the
+constexpr const char *kDescription = R"(Runs a board for S seconds of simulated time, records the signals, prints the
 period and pulse width of each PWM channel (RC0..RC2: servos 0..2), and writes
-the recording as a VCD and a PNG on request.
+the recording as a VCD and a PNG on request.)";
 
-  --board NAME      slave (default): one slave board - the MCU, its 74HC4051,
-                    three servos (HS-645MG hip and knee of a leg, HS-311) and
-                    four foot sensors - with a master stand-in on CAN sending
-                    actuation packet 0 every 20 ms: home positions until the
-                    slave reports calibration, then a move to 30, -45, 20 deg
-                    over 25 ticks (0.5 s).
-                    slave-silent: the same board, the master sending nothing.
-                    robot: eight slave boards, SCU ids 0..7, on one CAN bus;
-                    the master polls every unit each 20 ms, home until it
-                    reports calibration, then unit N moves to 30-8N, -45+6N,
-                    20-6N deg over 25+5N ticks.
-  --seconds S       simulated time, > 0 and at most 3600 (default 4: the
-                    slave firmware calibrates, then the move starts)
-  --from S, --to S  the window of simulated time the VCD and the PNG show,
-                    0 <= from < to <= --seconds (default the whole run); the
-                    table and the summaries cover the whole run
-  --vcd FILE        write the signals as a VCD, time unit 1 Tcy: pins as
-                    1-bit wires, analog signals as real variables (volts)
-  --png FILE        draw the signals as a PNG: pins as 0/1 lanes, analog
-                    signals as lines scaled to their range, a time axis
-  --trace SIGNALS   comma-separated signals to record (default
-                    RC0,RC1,RC2,RB0,AN0,servo0,servo1,servo2; on robot
-                    u0.RC0,u0.RC1,u0.RC2,u1.RC0,...,u7.RC0,u0.servo0,u0.servo1):
-                      RA0-RA5, RB0-RB7, RC0-RC7   the MCU's pins
-                      AN0                         the multiplexer's output Z at
-                                                  the AN0 pin (source side)
-                      servo0, servo1, servo2      the servos' output lines
-                                                  (pot plus current bumps), Y0-Y2
-                      FL, FR, RL, RR              the foot force sensors, Y3-Y6
-                    on robot each name takes its unit's prefix u0. .. u7.
-                    (u3.RC0, u3.servo1); the one-unit boards take plain names.
-                    analog signals are sampled every 10 us and at each change
-  --firmware FILE   the slave firmware, every unit's (default:
-                    build/firmware/slave.so of the build tree this scope was
-                    built in)
-  --scu N           the SCU id on the board's jumpers RA1..RA3, 0..7 (default
-                    0); one-unit boards only
-  --no-spin-ff      run spin loops iteration by iteration (same results, slower)
-  --help            this text
+constexpr const char *kBoard = R"(slave (default): one slave board - the MCU, its 74HC4051,
+three servos (HS-645MG hip and knee of a leg, HS-311) and
+four foot sensors - with a master stand-in on CAN sending
+actuation packet 0 every 20 ms: home positions until the
+slave reports calibration, then a move to 30, -45, 20 deg
+over 25 ticks (0.5 s).
+slave-silent: the same board, the master sending nothing.
+robot: eight slave boards, SCU ids 0..7, on one CAN bus;
+the master polls every unit each 20 ms, home until it
+reports calibration, then unit N moves to 30-8N, -45+6N,
+20-6N deg over 25+5N ticks.)";
 
-The table has one row each for period (rising to rising edge) and pulse width
+constexpr const char *kTrace = R"(comma-separated signals to record (default
+RC0,RC1,RC2,RB0,AN0,servo0,servo1,servo2; on robot
+u0.RC0,u0.RC1,u0.RC2,u1.RC0,...,u7.RC0,u0.servo0,u0.servo1):
+  RA0-RA5, RB0-RB7, RC0-RC7   the MCU's pins
+  AN0                         the multiplexer's output Z at
+                              the AN0 pin (source side)
+  servo0, servo1, servo2      the servos' output lines
+                              (pot plus current bumps), Y0-Y2
+  FL, FR, RL, RR              the foot force sensors, Y3-Y6
+on robot each name takes its unit's prefix u0. .. u7.
+(u3.RC0, u3.servo1); the one-unit boards take plain names.
+analog signals are sampled every 10 us and at each change)";
+
+constexpr const char *kFooter = R"(The table has one row each for period (rising to rising edge) and pulse width
 (rising to falling edge) of each channel of each unit: count, min, mean, max
 and jitter (max - min), in us and in Tcy.  Then the master's traffic, each
 unit's last sensor packet 0, the CAN bus's frames and load, and each MCU's
@@ -253,8 +179,69 @@ summary.
 Exit status: 0 after a run; 1 for an unusable firmware file or a firmware
 fault; 2 for a usage error (unknown option, bad number, unknown board or
 signal, a window outside the run, a file that cannot be written).  Errors are
-one line on stderr.
-)";
+one line on stderr.)";
+
+// The options in the order --help lists them; each callback checks its
+// value as it comes, finish() what needs several.
+void build(CLI::App &app, ScopeOptions &o) {
+    pic18::cli::configure(app, kUsage, 20);
+    app.description(kDescription);
+    app.footer(kFooter);
+    pic18::cli::add_value(
+        app, "--board", "NAME", [&o](const std::string &v) { o.board = parse_board(v); }, kBoard);
+    pic18::cli::add_value(
+        app, "--seconds", "S", [&o](const std::string &v) { o.seconds = parse_seconds(v); },
+        "simulated time, > 0 and at most 3600 (default 4: the\nslave firmware calibrates, then the move starts)");
+    pic18::cli::add_value(
+        app, "--from", "S", [&o](const std::string &v) { o.from = parse_instant("--from", v); },
+        "the window of simulated time the VCD and the PNG show,\n0 <= from < to <= --seconds (default the whole "
+        "run); the\ntable and the summaries cover the whole run");
+    pic18::cli::add_value(
+        app, "--to", "S", [&o](const std::string &v) { o.to = parse_instant("--to", v); },
+        "the window's end (see --from)");
+    app.add_option("--vcd", o.vcd_path,
+                   "write the signals as a VCD, time unit 1 Tcy: pins as\n1-bit wires, analog signals as real "
+                   "variables (volts)")
+        ->option_text("FILE");
+    app.add_option("--png", o.png_path,
+                   "draw the signals as a PNG: pins as 0/1 lanes, analog\nsignals as lines scaled to their range, a "
+                   "time axis")
+        ->option_text("FILE");
+    pic18::cli::add_value(
+        app, "--trace", "SIGNALS", [&o](const std::string &v) { o.signals = pic18::cli::split_commas(v); }, kTrace);
+    app.add_option("--firmware", o.firmware,
+                   "the slave firmware, every unit's (default:\nbuild/firmware/slave.so of the build tree this scope "
+                   "was\nbuilt in)")
+        ->option_text("FILE");
+    pic18::cli::add_value(
+        app, "--scu", "N", [&o](const std::string &v) { o.scu = parse_scu(v); },
+        "the SCU id on the board's jumpers RA1..RA3, 0..7 (default\n0); one-unit boards only");
+    app.add_flag_callback(
+        "--no-spin-ff", [&o] { o.spin_fast_forward = false; },
+        "run spin loops iteration by iteration (same results, slower)");
+    pic18::cli::add_help_flag(app, o.help);
+}
+
+} // namespace
+
+ScopeOptions parse_options(const std::vector<std::string> &args) {
+    ScopeOptions o;
+    CLI::App app;
+    build(app, o);
+    pic18::cli::parse(app, args);
+    if (!o.help)
+        finish(o, app.count("--scu") > 0);
+    return o;
+}
+
+const char *usage_text() {
+    static const std::string text = [] {
+        ScopeOptions o;
+        CLI::App app;
+        build(app, o);
+        return app.help();
+    }();
+    return text.c_str();
 }
 
 } // namespace scope

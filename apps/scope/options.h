@@ -1,16 +1,14 @@
 // Command line of the scope.
 #pragma once
 
-#include <stdexcept>
+#include "pic18sim/cli.h"
+
 #include <string>
 #include <vector>
 
 namespace scope {
 
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+using pic18::UsageError;
 
 struct ScopeOptions {
     std::string board = "slave";

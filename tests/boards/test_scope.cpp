@@ -217,6 +217,20 @@ TEST(ScopeOptions, BadOptionsSayWhy) {
     EXPECT_EQ(message({"--trace", "RC0,RA6"}).substr(0, 32), "unknown signal 'RA6' in --trace ");
     EXPECT_EQ(message({"--trace", "RC0,"}).substr(0, 29), "unknown signal '' in --trace ");
     EXPECT_EQ(message({"--trace", "FL,FL"}), "signal 'FL' is named twice in --trace");
+    EXPECT_EQ(message({"stray"}), "unknown option 'stray' (see --help)");
+}
+
+// -h and --help ask for the text, which lists every option; a repeated
+// option's last value wins.
+TEST(ScopeOptions, HelpAndRepeats) {
+    EXPECT_TRUE(parse_options({"-h"}).help);
+    EXPECT_TRUE(parse_options({"--seconds", "1", "--help"}).help);
+    std::string help = usage_text();
+    for (const char *o : {"--board NAME", "--seconds S", "--from S", "--to S", "--vcd FILE", "--png FILE",
+                          "--trace SIGNALS", "--firmware FILE", "--scu N", "--no-spin-ff", "-h, --help"})
+        EXPECT_NE(help.find(o), std::string::npos) << o;
+    EXPECT_EQ(help.rfind("usage: scope ", 0), 0u);
+    EXPECT_DOUBLE_EQ(parse_options({"--seconds", "1", "--seconds", "2"}).seconds, 2);
 }
 
 // Unit prefixes on the robot board only; the default trace follows the board.
