@@ -1,7 +1,8 @@
 # The apps' libraries from Debian 12 (scripts/install-deps): libcli11-dev,
-# libfmt-dev.
+# libfmt-dev, nlohmann-json3-dev.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(pic18sim)
 add_subdirectory(scope)

@@ -7,7 +7,7 @@ target_compile_options(pic18cli PRIVATE -Wall -Wextra)
 # The summary is shared with scope.
 add_library(pic18summary STATIC summary.cpp)
 target_include_directories(pic18summary PUBLIC ${PROJECT_SOURCE_DIR}/apps)
-target_link_libraries(pic18summary PUBLIC pic18io)
+target_link_libraries(pic18summary PUBLIC pic18io PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(pic18summary PRIVATE -Wall -Wextra)
 
 add_executable(pic18sim main.cpp options.cpp)

@@ -1,23 +1,18 @@
 #include "pic18sim/summary.h"
 
-#include <cstdio>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <string>
 
 namespace pic18 {
 
 namespace {
 
-std::string fmt(const char *f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
-
-std::string hex3(uint16_t a) {
-    char buf[8];
-    std::snprintf(buf, sizeof buf, "0x%03X", a);
-    return buf;
-}
+// Keys in the order docs/runner.md lists them, the same in every run.
+using Json = nlohmann::ordered_json;
 
 double sim_seconds(System &sys, const RunFigures &run) {
     return static_cast<double>(run.cycles) * static_cast<double>(sys.mcus().front()->tcy_ps()) * 1e-12;
@@ -25,33 +20,32 @@ double sim_seconds(System &sys, const RunFigures &run) {
 
 double mean(const IsrStats &s) { return s.count ? static_cast<double>(s.total_cycles) / s.count : 0.0; }
 
-// JSON strings here are file paths and fixed names: escape what JSON requires.
-std::string quoted(const std::string &s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\')
-            out += '\\', out += c;
-        else if (static_cast<unsigned char>(c) < 0x20)
-            out += fmt("\\u%04x", static_cast<unsigned char>(c));
-        else
-            out += c;
-    }
-    return out + "\"";
+std::string hex3(uint16_t a) { return fmt::format("0x{:03X}", a); }
+
+// A figure in JSON to `digits` decimals: the value printf's "%.<digits>f"
+// gives, so that a run's JSON does not carry more precision than it means.
+double decimals(double v, int digits) { return std::stod(fmt::format("{:.{}f}", v, digits)); }
+
+// A figure that is a whole number in JSON (rounded as "%.0f" rounds), as
+// an integer where it fits one.
+Json whole(double v) {
+    double r = std::nearbyint(v);
+    if (std::fabs(r) < 9e18)
+        return static_cast<int64_t>(r);
+    return r;
 }
+
+const char *vector_name(Vector v) { return v == Vector::High ? "high" : "low"; }
 
 void text_isrs(std::ostream &out, Mcu &m) {
     out << "  ISR    count      min Tcy  max Tcy  mean Tcy  worst latency Tcy\n";
     for (Vector v : {Vector::High, Vector::Low}) {
         const IsrStats &s = m.irq().stats(v);
-        char line[160];
         if (s.count)
-            std::snprintf(line, sizeof line, "  %-5s  %-9llu  %-7llu  %-7llu  %-8.1f  %llu\n",
-                          v == Vector::High ? "high" : "low", (unsigned long long)s.count,
-                          (unsigned long long)s.min_cycles, (unsigned long long)s.max_cycles, mean(s),
-                          (unsigned long long)s.worst_latency);
+            fmt::print(out, "  {:<5}  {:<9}  {:<7}  {:<7}  {:<8.1f}  {}\n", vector_name(v), s.count, s.min_cycles,
+                       s.max_cycles, mean(s), s.worst_latency);
         else
-            std::snprintf(line, sizeof line, "  %-5s  0\n", v == Vector::High ? "high" : "low");
-        out << line;
+            fmt::print(out, "  {:<5}  0\n", vector_name(v));
     }
 }
 
@@ -59,15 +53,15 @@ void text_lost(std::ostream &out, Mcu &m) {
     std::string lost;
     for (std::size_t i = 0; i < kIrqCount; ++i)
         if (uint64_t n = m.irq().lost(static_cast<Irq>(i)))
-            lost += std::string(" ") + InterruptController::name(static_cast<Irq>(i)) + " " + std::to_string(n);
+            lost += fmt::format(" {} {}", InterruptController::name(static_cast<Irq>(i)), n);
     out << "  lost interrupts:" << (lost.empty() ? " none" : lost) << "\n";
 }
 
 void text_usart(std::ostream &out, Mcu &m) {
     const UsartStats &u = m.usart().stats();
     if (u.sent || u.received || u.framing_errors || u.overruns)
-        out << "  USART: sent " << u.sent << ", received " << u.received << ", framing errors " << u.framing_errors
-            << ", overruns " << u.overruns << "\n";
+        fmt::print(out, "  USART: sent {}, received {}, framing errors {}, overruns {}\n", u.sent, u.received,
+                   u.framing_errors, u.overruns);
 }
 
 // A TAD under 1.6 us still converts here, but the part's result would be unreliable.
@@ -81,106 +75,134 @@ void text_adc(std::ostream &out, Mcu &m) {
     out << "\n";
 }
 
-std::string json_adc(Mcu &m) {
-    return ",\"adc\":{\"conversions\":" + std::to_string(m.adc().conversions()) +
-           ",\"tad_too_short\":" + std::to_string(m.adc().tad_too_short()) + "}";
-}
-
 void text_can(std::ostream &out, Mcu &m) {
     if (!m.can().attached())
         return;
     const CanStats &c = m.can().stats();
     can::Counters k = m.can().counters();
-    out << "  CAN: TEC " << k.tec << ", REC " << k.rec << ", " << can::name(k.state) << "; sent " << c.sent
-        << ", received " << c.received << ", errors " << c.errors << ", lost arbitration " << c.lost_arbitration
-        << ", overflows " << c.overflows << "\n";
+    fmt::print(out, "  CAN: TEC {}, REC {}, {}; sent {}, received {}, errors {}, lost arbitration {}, overflows {}\n",
+               k.tec, k.rec, can::name(k.state), c.sent, c.received, c.errors, c.lost_arbitration, c.overflows);
 }
 
-std::string json_can(Mcu &m) {
-    if (!m.can().attached())
-        return ",\"can\":null";
-    const CanStats &c = m.can().stats();
-    can::Counters k = m.can().counters();
-    return ",\"can\":{\"tec\":" + std::to_string(k.tec) + ",\"rec\":" + std::to_string(k.rec) +
-           ",\"state\":" + quoted(can::name(k.state)) + ",\"sent\":" + std::to_string(c.sent) +
-           ",\"received\":" + std::to_string(c.received) + ",\"errors\":" + std::to_string(c.errors) +
-           ",\"lost_arbitration\":" + std::to_string(c.lost_arbitration) +
-           ",\"overflows\":" + std::to_string(c.overflows) + "}";
-}
+double bitrate(const CanFigures &f) { return 1e9 / static_cast<double>(f.bit_ns); }
 
 void text_bus(std::ostream &out, System &sys, const CanFigures &f) {
     const can::Bus::Stats &s = sys.can_bus()->stats();
-    out << "CAN bus " << fmt("%.0f", 1e9 / static_cast<double>(f.bit_ns)) << " bit/s: " << f.frames
-        << " frames delivered (" << s.frames_at_once << " computed at once, " << s.samples
-        << " bit samples taken bit by bit)" << (f.log.empty() ? "" : "; log " + f.log) << "\n";
-}
-
-std::string json_bus(System &sys, const std::optional<CanFigures> &f) {
-    if (!f)
-        return ",\"can_bus\":null";
-    const can::Bus::Stats &s = sys.can_bus()->stats();
-    return ",\"can_bus\":{\"bitrate\":" + fmt("%.0f", 1e9 / static_cast<double>(f->bit_ns)) +
-           ",\"frames\":" + std::to_string(f->frames) + ",\"frames_at_once\":" + std::to_string(s.frames_at_once) +
-           ",\"bit_samples\":" + std::to_string(s.samples) +
-           ",\"log\":" + (f->log.empty() ? std::string("null") : quoted(f->log)) + "}";
+    fmt::print(out,
+               "CAN bus {:.0f} bit/s: {} frames delivered ({} computed at once, {} bit samples taken bit by bit){}\n",
+               bitrate(f), f.frames, s.frames_at_once, s.samples, f.log.empty() ? "" : "; log " + f.log);
 }
 
 void text_far_end(std::ostream &out, const FarEndFigures &f) {
-    out << "USART pty " << f.pty << " ("
-        << (f.baud > 0 ? fmt("%.0f Bd", f.baud) : std::string("at the firmware's rate")) << "): host sent "
-        << f.line.sent << ", host received " << f.line.received << " (framing errors " << f.line.framing_errors
-        << ", not taken by the host " << f.dropped << ")\n";
+    fmt::print(out, "USART pty {} ({}): host sent {}, host received {} (framing errors {}, not taken by the host {})\n",
+               f.pty, f.baud > 0 ? fmt::format("{:.0f} Bd", f.baud) : "at the firmware's rate", f.line.sent,
+               f.line.received, f.line.framing_errors, f.dropped);
 }
 
-std::string json_usart(Mcu &m) {
-    const UsartStats &u = m.usart().stats();
-    return ",\"usart\":{\"sent\":" + std::to_string(u.sent) + ",\"received\":" + std::to_string(u.received) +
-           ",\"framing_errors\":" + std::to_string(u.framing_errors) + ",\"overruns\":" + std::to_string(u.overruns) +
-           "}";
-}
-
-std::string json_far_end(const std::optional<FarEndFigures> &f) {
+Json json_far_end(const std::optional<FarEndFigures> &f) {
     if (!f)
-        return ",\"usart_pty\":null";
-    return ",\"usart_pty\":{\"path\":" + quoted(f->pty) + ",\"baud\":" +
-           (f->baud > 0 ? fmt("%.0f", f->baud) : std::string("null")) + ",\"host_sent\":" +
-           std::to_string(f->line.sent) + ",\"host_received\":" + std::to_string(f->line.received) +
-           ",\"host_framing_errors\":" + std::to_string(f->line.framing_errors) +
-           ",\"dropped\":" + std::to_string(f->dropped) + "}";
+        return nullptr;
+    return {{"path", f->pty},
+            {"baud", f->baud > 0 ? whole(f->baud) : Json(nullptr)},
+            {"host_sent", f->line.sent},
+            {"host_received", f->line.received},
+            {"host_framing_errors", f->line.framing_errors},
+            {"dropped", f->dropped}};
+}
+
+Json json_bus(System &sys, const std::optional<CanFigures> &f) {
+    if (!f)
+        return nullptr;
+    const can::Bus::Stats &s = sys.can_bus()->stats();
+    return {{"bitrate", whole(bitrate(*f))},
+            {"frames", f->frames},
+            {"frames_at_once", s.frames_at_once},
+            {"bit_samples", s.samples},
+            {"log", f->log.empty() ? Json(nullptr) : Json(f->log)}};
+}
+
+Json json_isr(const IsrStats &s) {
+    return {{"count", s.count},
+            {"min_cycles", s.count ? s.min_cycles : 0},
+            {"max_cycles", s.max_cycles},
+            {"mean_cycles", decimals(mean(s), 3)},
+            {"worst_latency_cycles", s.worst_latency}};
+}
+
+Json json_lost(Mcu &m) {
+    Json lost = Json::object();
+    for (std::size_t k = 0; k < kIrqCount; ++k)
+        if (uint64_t n = m.irq().lost(static_cast<Irq>(k)))
+            lost[InterruptController::name(static_cast<Irq>(k))] = n;
+    return lost;
+}
+
+Json json_usart(Mcu &m) {
+    const UsartStats &u = m.usart().stats();
+    return {{"sent", u.sent}, {"received", u.received}, {"framing_errors", u.framing_errors}, {"overruns", u.overruns}};
+}
+
+Json json_can(Mcu &m) {
+    if (!m.can().attached())
+        return nullptr;
+    const CanStats &c = m.can().stats();
+    can::Counters k = m.can().counters();
+    return {{"tec", k.tec},
+            {"rec", k.rec},
+            {"state", can::name(k.state)},
+            {"sent", c.sent},
+            {"received", c.received},
+            {"errors", c.errors},
+            {"lost_arbitration", c.lost_arbitration},
+            {"overflows", c.overflows}};
+}
+
+Json json_mcu(Mcu &m) {
+    Json unimplemented = Json::object();
+    for (const auto &[addr, n] : m.bus().unimplemented_accesses())
+        unimplemented[hex3(addr)] = n;
+    return {{"name", m.name()},
+            {"firmware", m.firmware()->image().path()},
+            {"profile", m.firmware()->info().profile},
+            {"isr", {{"high", json_isr(m.irq().stats(Vector::High))}, {"low", json_isr(m.irq().stats(Vector::Low))}}},
+            {"lost_interrupts", json_lost(m)},
+            {"usart", json_usart(m)},
+            {"adc", {{"conversions", m.adc().conversions()}, {"tad_too_short", m.adc().tad_too_short()}}},
+            {"can", json_can(m)},
+            {"spin_skipped_cycles", m.spin_skipped_cycles()},
+            {"main_returned_at", m.main_returned() ? Json(m.main_returned_at()) : Json(nullptr)},
+            {"unimplemented_sfr", unimplemented}};
 }
 
 } // namespace
 
 void print_mcu_summary(std::ostream &out, Mcu &m, uint64_t cycles) {
-    out << m.name() << "  firmware " << m.firmware()->image().path() << " (cost profile "
-        << m.firmware()->info().profile << ")\n";
+    fmt::print(out, "{}  firmware {} (cost profile {})\n", m.name(), m.firmware()->image().path(),
+               m.firmware()->info().profile);
     text_isrs(out, m);
     text_lost(out, m);
     text_usart(out, m);
     text_adc(out, m);
     text_can(out, m);
-    out << "  spin fast-forward skipped " << m.spin_skipped_cycles() << " cycles ("
-        << fmt("%.1f", 100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(cycles))
-        << "% of the run)\n";
+    fmt::print(out, "  spin fast-forward skipped {} cycles ({:.1f}% of the run)\n", m.spin_skipped_cycles(),
+               100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(cycles));
     if (m.main_returned())
-        out << "  main() returned at cycle " << m.main_returned_at() << "; the MCU idled from there\n";
+        fmt::print(out, "  main() returned at cycle {}; the MCU idled from there\n", m.main_returned_at());
     for (const auto &[addr, n] : m.bus().unimplemented_accesses())
-        out << "  warning: " << n << " access(es) to SFR " << hex3(addr) << ", which no model implements\n";
+        fmt::print(out, "  warning: {} access(es) to SFR {}, which no model implements\n", n, hex3(addr));
 }
 
 void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
     auto &mcus = sys.mcus();
     double sim_s = sim_seconds(sys, run);
     double total_cycles = static_cast<double>(run.cycles) * static_cast<double>(mcus.size());
-    out << "pic18sim: " << mcus.size() << " MCU" << (mcus.size() > 1 ? "s" : "") << " at "
-        << fmt("%g", mcus.front()->config().fosc_hz / 1e6) << " MHz (Tcy "
-        << fmt("%g", static_cast<double>(mcus.front()->tcy_ps()) / 1000.0) << " ns)\n";
-    out << "simulated " << run.cycles << " cycles = " << fmt("%.6f", sim_s) << " s per MCU\n";
-    out << "wall time " << fmt("%.3f", run.wall_seconds) << " s: "
-        << fmt("%.1f", total_cycles / run.wall_seconds / 1e6) << " M simulated cycles/s, real-time factor "
-        << fmt("%.2f", sim_s / run.wall_seconds) << "\n";
+    fmt::print(out, "pic18sim: {} MCU{} at {:g} MHz (Tcy {:g} ns)\n", mcus.size(), mcus.size() > 1 ? "s" : "",
+               mcus.front()->config().fosc_hz / 1e6, static_cast<double>(mcus.front()->tcy_ps()) / 1000.0);
+    fmt::print(out, "simulated {} cycles = {:.6f} s per MCU\n", run.cycles, sim_s);
+    fmt::print(out, "wall time {:.3f} s: {:.1f} M simulated cycles/s, real-time factor {:.2f}\n", run.wall_seconds,
+               total_cycles / run.wall_seconds / 1e6, sim_s / run.wall_seconds);
     if (run.stopped_by_signal)
-        out << "stopped by a signal after " << run.cycles << " cycles\n";
+        fmt::print(out, "stopped by a signal after {} cycles\n", run.cycles);
     if (run.far_end)
         text_far_end(out, *run.far_end);
     if (run.can)
@@ -192,42 +214,20 @@ void print_text_summary(std::ostream &out, System &sys, const RunFigures &run) {
 void print_json_summary(std::ostream &out, System &sys, const RunFigures &run) {
     auto &mcus = sys.mcus();
     double sim_s = sim_seconds(sys, run);
-    out << "{\"fosc_hz\":" << fmt("%.0f", mcus.front()->config().fosc_hz) << ",\"cycles\":" << run.cycles
-        << ",\"simulated_seconds\":" << fmt("%.9f", sim_s) << ",\"wall_seconds\":" << fmt("%.6f", run.wall_seconds)
-        << ",\"cycles_per_second\":"
-        << fmt("%.0f", static_cast<double>(run.cycles) * mcus.size() / run.wall_seconds)
-        << ",\"real_time_factor\":" << fmt("%.4f", sim_s / run.wall_seconds)
-        << ",\"stopped_by_signal\":" << (run.stopped_by_signal ? "true" : "false") << json_far_end(run.far_end)
-        << json_bus(sys, run.can) << ",\"mcus\":[";
-    for (std::size_t i = 0; i < mcus.size(); ++i) {
-        Mcu &m = *mcus[i];
-        out << (i ? "," : "") << "{\"name\":" << quoted(m.name()) << ",\"firmware\":"
-            << quoted(m.firmware()->image().path()) << ",\"profile\":" << quoted(m.firmware()->info().profile)
-            << ",\"isr\":{";
-        for (Vector v : {Vector::High, Vector::Low}) {
-            const IsrStats &s = m.irq().stats(v);
-            out << (v == Vector::Low ? "," : "") << (v == Vector::High ? "\"high\"" : "\"low\"")
-                << ":{\"count\":" << s.count << ",\"min_cycles\":" << (s.count ? s.min_cycles : 0)
-                << ",\"max_cycles\":" << s.max_cycles << ",\"mean_cycles\":" << fmt("%.3f", mean(s))
-                << ",\"worst_latency_cycles\":" << s.worst_latency << "}";
-        }
-        out << "},\"lost_interrupts\":{";
-        bool first = true;
-        for (std::size_t k = 0; k < kIrqCount; ++k)
-            if (uint64_t n = m.irq().lost(static_cast<Irq>(k))) {
-                out << (first ? "" : ",") << quoted(InterruptController::name(static_cast<Irq>(k))) << ":" << n;
-                first = false;
-            }
-        out << "}" << json_usart(m) << json_adc(m) << json_can(m) << ",\"spin_skipped_cycles\":" << m.spin_skipped_cycles() << ",\"main_returned_at\":"
-            << (m.main_returned() ? std::to_string(m.main_returned_at()) : "null") << ",\"unimplemented_sfr\":{";
-        first = true;
-        for (const auto &[addr, n] : m.bus().unimplemented_accesses()) {
-            out << (first ? "" : ",") << quoted(hex3(addr)) << ":" << n;
-            first = false;
-        }
-        out << "}}";
-    }
-    out << "]}\n";
+    Json j = {{"fosc_hz", whole(mcus.front()->config().fosc_hz)},
+              {"cycles", run.cycles},
+              {"simulated_seconds", decimals(sim_s, 9)},
+              {"wall_seconds", decimals(run.wall_seconds, 6)},
+              {"cycles_per_second", whole(static_cast<double>(run.cycles) * mcus.size() / run.wall_seconds)},
+              {"real_time_factor", decimals(sim_s / run.wall_seconds, 4)},
+              {"stopped_by_signal", run.stopped_by_signal},
+              {"usart_pty", json_far_end(run.far_end)},
+              {"can_bus", json_bus(sys, run.can)},
+              {"mcus", Json::array()}};
+    for (auto &m : mcus)
+        j["mcus"].push_back(json_mcu(*m));
+    // A path that is not UTF-8 gets U+FFFD rather than stopping the summary.
+    out << j.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
 }
 
 } // namespace pic18
