@@ -1,6 +1,11 @@
 #include "plant/servo_spec.h"
 
+#include <toml++/toml.h>
+
+#include <cmath>
 #include <fstream>
+#include <iterator>
+#include <optional>
 #include <stdexcept>
 
 namespace pic18 {
@@ -28,54 +33,54 @@ const std::map<std::string, Field> kFields = {
     {"sense_volts_per_amp", &ServoSpec::sense_volts_per_amp},
 };
 
-std::string trim(const std::string &s) {
-    auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos)
-        return "";
-    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+// The line a TOML error is on, to quote it: toml++ says what it expected
+// at which column, the line shows the key.
+std::string line_of(std::string_view text, std::size_t line) {
+    std::size_t begin = 0;
+    for (std::size_t n = 1; n < line; ++n) {
+        std::size_t newline = text.find('\n', begin);
+        if (newline == std::string_view::npos)
+            return "";
+        begin = newline + 1;
+    }
+    return std::string(text.substr(begin, text.find('\n', begin) - begin));
 }
 
-double number(const std::string &text) {
-    std::size_t used = 0;
-    double v = std::stod(text, &used); // throws on no digits
-    if (used != text.size())
-        throw std::invalid_argument(text);
-    return v;
+[[noreturn]] void fail(const std::string &origin, const toml::source_region &at, const std::string &what) {
+    throw std::runtime_error(origin + ":" + std::to_string(at.begin.line) + ": " + what);
+}
+
+// One [servo] section; every value a number, integers welcome.
+ServoSpec read_section(const std::string &origin, const std::string &name, const toml::table &section) {
+    ServoSpec spec;
+    for (auto &&[key, node] : section) {
+        auto field = kFields.find(std::string(key.str()));
+        if (field == kFields.end())
+            fail(origin, key.source(), "unknown key '" + std::string(key.str()) + "' in [" + name + "]");
+        std::optional<double> v = node.is_number() ? node.value<double>() : std::nullopt;
+        if (!v || !std::isfinite(*v))
+            fail(origin, node.source(), std::string(key.str()) + " wants a finite number");
+        spec.*(field->second) = *v;
+    }
+    return spec;
 }
 
 } // namespace
 
 std::map<std::string, ServoSpec> read_servo_presets(std::istream &in, const std::string &origin) {
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    toml::table doc;
+    try {
+        doc = toml::parse(text, std::string_view(origin));
+    } catch (const toml::parse_error &e) {
+        fail(origin, e.source(), std::string(e.description()) + " in '" + line_of(text, e.source().begin.line) + "'");
+    }
     std::map<std::string, ServoSpec> presets;
-    ServoSpec *current = nullptr;
-    std::string raw;
-    for (int n = 1; std::getline(in, raw); ++n) {
-        auto fail = [&](const std::string &what) {
-            throw std::runtime_error(origin + ":" + std::to_string(n) + ": " + what);
-        };
-        std::string line = trim(raw.substr(0, raw.find('#')));
-        if (line.empty())
-            continue;
-        if (line.front() == '[') {
-            if (line.back() != ']' || line.size() < 3)
-                fail("bad section header '" + line + "'");
-            current = &presets[trim(line.substr(1, line.size() - 2))];
-            continue;
-        }
-        auto eq = line.find('=');
-        if (eq == std::string::npos)
-            fail("expected 'key = value', got '" + line + "'");
-        if (!current)
-            fail("key outside a [servo] section");
-        std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
-        auto field = kFields.find(key);
-        if (field == kFields.end())
-            fail("unknown key '" + key + "'");
-        try {
-            current->*(field->second) = number(value);
-        } catch (const std::logic_error &) {
-            fail("bad number '" + value + "' for " + key);
-        }
+    for (auto &&[key, node] : doc) {
+        const toml::table *section = node.as_table();
+        if (!section)
+            fail(origin, key.source(), "key '" + std::string(key.str()) + "' outside a [servo] section");
+        presets[std::string(key.str())] = read_section(origin, std::string(key.str()), *section);
     }
     return presets;
 }

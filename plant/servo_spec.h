@@ -1,5 +1,6 @@
 // The figures of one RC servo model, and the presets file that holds them
-// (plant/servos.conf: "[name]" sections of "key = value" lines, # comments).
+// (plant/servos.conf, TOML read by toml++: a table per servo model, its
+// keys ServoSpec's fields, every value a number).
 #pragma once
 
 #include <istream>
@@ -27,8 +28,9 @@ struct ServoSpec {
     double sense_volts_per_amp = 1.0; // current bump added to the pot line
 };
 
-// Reads presets; throws std::runtime_error("<origin>:<line>: <what>") on a
-// malformed line, an unknown key, a bad number or a key outside a section.
+// Reads presets; throws std::runtime_error("<origin>:<line>: <what>") on
+// TOML that does not parse (quoting the line), an unknown key, a value that
+// is not a finite number, or a key outside a servo's table.
 std::map<std::string, ServoSpec> read_servo_presets(std::istream &in, const std::string &origin);
 std::map<std::string, ServoSpec> load_servo_presets(const std::string &path);
 

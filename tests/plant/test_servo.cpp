@@ -178,20 +178,55 @@ TEST(ServoPresets, FileHasTheReferenceFigures) {
     EXPECT_EQ(p.at("HS-425BB").sec_per_60deg, 0.21);
 }
 
-TEST(ServoPresets, BadLinesNameTheirLine) {
-    auto error = [](const std::string &text) {
-        std::istringstream in(text);
-        try {
-            read_servo_presets(in, "t.conf");
-        } catch (const std::runtime_error &e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
-    EXPECT_EQ(error("stall_kgcm = 3\n"), "t.conf:1: key outside a [servo] section");
-    EXPECT_EQ(error("[A]\n# c\nstal_kgcm = 3\n"), "t.conf:3: unknown key 'stal_kgcm'");
-    EXPECT_EQ(error("[A]\nstall_kgcm = 3kg\n"), "t.conf:2: bad number '3kg' for stall_kgcm");
-    EXPECT_EQ(error("[A]\nstall_kgcm 3\n"), "t.conf:2: expected 'key = value', got 'stall_kgcm 3'");
-    EXPECT_EQ(error("[A\n"), "t.conf:1: bad section header '[A'");
+namespace {
+
+std::string presets_error(const std::string &text) {
+    std::istringstream in(text);
+    try {
+        read_servo_presets(in, "t.conf");
+    } catch (const std::runtime_error &e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+// Each message names the file, the line, and the key or the line's text.
+TEST(ServoPresets, BadKeysAndValuesNameTheirLine) {
+    EXPECT_EQ(presets_error("stall_kgcm = 3\n"), "t.conf:1: key 'stall_kgcm' outside a [servo] section");
+    EXPECT_EQ(presets_error("[A]\n# c\nstal_kgcm = 3\n"), "t.conf:3: unknown key 'stal_kgcm' in [A]");
+    EXPECT_EQ(presets_error("[A]\nstall_kgcm = \"3\"\n"), "t.conf:2: stall_kgcm wants a finite number");
+    EXPECT_EQ(presets_error("[A]\ndead_band_us = 4\n\n[B]\nstall_kgcm = inf\n"),
+              "t.conf:5: stall_kgcm wants a finite number");
+    EXPECT_EQ(presets_error("[A]\nfoo.bar = 1\n"), "t.conf:2: unknown key 'foo' in [A]");
     EXPECT_THROW(load_servo_presets("/nonexistent/servos.conf"), std::runtime_error);
+}
+
+// What is not TOML: toml++'s reason, after the file and line, before the
+// line itself (which names the key).
+TEST(ServoPresets, TomlErrorsQuoteTheLine) {
+    auto starts_and_ends = [](const std::string &m, const std::string &start, const std::string &end) {
+        return m.rfind(start, 0) == 0 && m.size() >= end.size() &&
+               m.compare(m.size() - end.size(), end.size(), end) == 0;
+    };
+    std::string m = presets_error("[A]\nstall_kgcm = 3kg\n");
+    EXPECT_TRUE(starts_and_ends(m, "t.conf:2: ", " in 'stall_kgcm = 3kg'")) << m;
+    m = presets_error("[A]\nstall_kgcm 3\n");
+    EXPECT_TRUE(starts_and_ends(m, "t.conf:2: ", " in 'stall_kgcm 3'")) << m;
+    m = presets_error("# a\n[A\n");
+    EXPECT_TRUE(starts_and_ends(m, "t.conf:2: ", " in '[A'")) << m;
+    m = presets_error("[A]\nsec_per_60deg = 0.2\nsec_per_60deg = 0.3\n");
+    EXPECT_TRUE(starts_and_ends(m, "t.conf:3: ", " in 'sec_per_60deg = 0.3'")) << m;
+}
+
+// Integers and floats alike; keys left out keep ServoSpec's defaults.
+TEST(ServoPresets, NumbersOfEitherKindAndDefaults) {
+    std::istringstream in("[A]\ndead_band_us = 6\nstall_kgcm = 4.5e0\n[B]\n");
+    auto p = read_servo_presets(in, "t.conf");
+    ASSERT_EQ(p.size(), 2u);
+    EXPECT_EQ(p.at("A").dead_band_us, 6);
+    EXPECT_EQ(p.at("A").stall_kgcm, 4.5);
+    EXPECT_EQ(p.at("A").centre_us, ServoSpec{}.centre_us);
+    EXPECT_EQ(p.at("B").stall_kgcm, ServoSpec{}.stall_kgcm);
 }
