@@ -1,9 +1,14 @@
 # scope: a board under a logic analyser (docs/scope.md).  The pure parts
-# (PWM statistics, PNG encoding, rasterising, options) are a library for
-# the unit tests.
-add_library(scopelib STATIC pwm_stats.cpp png.cpp font.cpp raster.cpp plot.cpp options.cpp bench.cpp)
+# (PWM statistics, the picture and its PNG, rasterising, options) are a
+# library for the unit tests.
+# Debian 12: libcairo2-dev, which draws and writes the PNG through libpng,
+# and fonts-dejavu-core for its labels (scripts/install-deps).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_library(scopelib STATIC pwm_stats.cpp png.cpp raster.cpp plot.cpp options.cpp bench.cpp)
 target_include_directories(scopelib PUBLIC ${PROJECT_SOURCE_DIR}/apps)
-target_link_libraries(scopelib PUBLIC pic18boards pic18cli PRIVATE fmt::fmt)
+target_link_libraries(scopelib PUBLIC pic18boards pic18cli PkgConfig::CAIRO PRIVATE fmt::fmt)
 target_compile_options(scopelib PRIVATE -Wall -Wextra)
 
 add_executable(scope main.cpp)

@@ -1,70 +1,135 @@
 #include "scope/plot.h"
 
-#include "scope/raster.h"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace scope {
 
 namespace {
 
-enum Colour : uint8_t { kBackground, kInk, kGrid, kDigital, kAnalog, kRule };
-const std::vector<std::array<uint8_t, 3>> kPalette{
-    {255, 255, 255}, {0, 0, 0}, {225, 225, 225}, {20, 60, 170}, {200, 40, 30}, {150, 150, 150}};
+constexpr Rgb kBackground{255, 255, 255}, kGrid{225, 225, 225}, kRule{150, 150, 150};
+constexpr int kRight = 16, kAxis = 30;
 
-constexpr int kLeft = 100, kRight = 16, kTitle = 20, kAxis = 30;
-constexpr int kDigitalLane = 28, kAnalogLane = 72;
+using Context = cairo_t;
 
 int lane_height(const PlotTrace &t) { return t.digital ? kDigitalLane : kAnalogLane; }
 
-std::string format(const char *f, double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
+void colour(Context *cr, Rgb c) { cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0); }
+
+// DejaVu Sans (fonts-dejavu-core), anti-aliased in grey, with the hinting
+// fixed here rather than left to the host's fontconfig, so that the bytes
+// depend on the inputs alone.
+void font(Context *cr, double size) {
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, size);
+    cairo_font_options_t *o = cairo_font_options_create();
+    cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
+    cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_SLIGHT);
+    cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_ON);
+    cairo_set_font_options(cr, o);
+    cairo_font_options_destroy(o);
 }
 
-void draw_digital(Canvas &c, const pic18::EdgeRecorder &r, Window w, int top) {
+enum class Align { Left, Centre, Right };
+
+// Text with its baseline at y, starting, centred or ending at x.
+void text(Context *cr, double x, double y, const std::string &s, Align align) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s.c_str(), &e);
+    double shift = align == Align::Left ? 0 : align == Align::Centre ? e.x_advance / 2 : e.x_advance;
+    cairo_move_to(cr, std::round(x - shift), y);
+    cairo_show_text(cr, s.c_str());
+}
+
+// Lines one pixel wide on the pixel grid, so they stay sharp.
+void hline(Context *cr, int x0, int x1, int y) {
+    cairo_rectangle(cr, x0, y, x1 - x0 + 1, 1);
+    cairo_fill(cr);
+}
+
+void vline(Context *cr, int x, int y0, int y1) {
+    cairo_rectangle(cr, x, std::min(y0, y1), 1, std::abs(y1 - y0) + 1);
+    cairo_fill(cr);
+}
+
+// Each column two pixels thick at the levels it shows, and across between
+// them where it shows both, so a pulse shorter than a column still shows;
+// an edge on a column's first cycle puts the riser in that column.
+void draw_digital(Context *cr, const pic18::EdgeRecorder &r, Window w, int top) {
     int high = top + 5, low = top + kDigitalLane - 7;
     std::vector<LevelSpan> cols = digital_columns(r.initial(), r.edges(), w, kPlotColumns);
-    for (int x = 0; x < kPlotColumns; ++x) {
-        const LevelSpan &s = cols[static_cast<std::size_t>(x)];
-        c.vline(kLeft + x, s.high ? high : low, s.low ? low : high, kDigital);
+    colour(cr, kDigitalInk);
+    for (std::size_t x = 0; x < cols.size(); ++x) {
+        LevelSpan s = cols[x];
+        if (x > 0 && cols[x - 1].high != cols[x - 1].low && s.high != s.low && cols[x - 1].high != s.high)
+            s.high = s.low = true;
+        vline(cr, kPlotLeft + static_cast<int>(x), (s.high ? high : low) - 1, s.low ? low : high);
     }
 }
 
-// Scaled to the trace's own range within the window, labelled with it.
-void draw_analog(Canvas &c, const pic18::AnalogRecorder &r, Window w, int top) {
+// Scaled to the trace's own range within the window and labelled with it;
+// the line runs through each column's minimum and maximum, so a current
+// bump shows at any zoom.
+void draw_analog(Context *cr, const pic18::AnalogRecorder &r, Window w, int top) {
     std::vector<ValueSpan> cols = analog_columns(r.samples(), w, kPlotColumns);
     double lo = cols.front().min, hi = cols.front().max;
     for (const ValueSpan &s : cols)
         lo = std::min(lo, s.min), hi = std::max(hi, s.max);
     if (hi - lo < 1e-9)
         lo -= 0.5, hi += 0.5;
-    int y0 = top + 4, y1 = top + kAnalogLane - 6;
-    auto y = [&](double v) { return y1 - static_cast<int>(std::lround((v - lo) / (hi - lo) * (y1 - y0))); };
-    for (int x = 0; x < kPlotColumns; ++x)
-        c.vline(kLeft + x, y(cols[static_cast<std::size_t>(x)].min), y(cols[static_cast<std::size_t>(x)].max), kAnalog);
-    c.text(kLeft - 6 - Canvas::text_width(format("%.3gV", hi)), y0, format("%.3gV", hi), kRule);
-    c.text(kLeft - 6 - Canvas::text_width(format("%.3gV", lo)), y1 - 6, format("%.3gV", lo), kRule);
+    double y0 = top + 4.5, y1 = top + kAnalogLane - 5.5;
+    auto y = [&](double v) { return y1 - (v - lo) / (hi - lo) * (y1 - y0); };
+    double last = y(cols.front().min);
+    cairo_move_to(cr, kPlotLeft + 0.5, last);
+    for (int x = 0; x < kPlotColumns; ++x) {
+        double a = y(cols[static_cast<std::size_t>(x)].min), b = y(cols[static_cast<std::size_t>(x)].max);
+        if (std::abs(last - b) < std::abs(last - a))
+            std::swap(a, b);
+        cairo_line_to(cr, kPlotLeft + x + 0.5, a);
+        cairo_line_to(cr, kPlotLeft + x + 0.5, b);
+        last = b;
+    }
+    colour(cr, kAnalogInk);
+    cairo_set_line_width(cr, 1.5);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cr);
+    colour(cr, kRule);
+    font(cr, 10);
+    text(cr, kPlotLeft - 6, top + 13, fmt::format("{:.3g} V", hi), Align::Right);
+    text(cr, kPlotLeft - 6, top + kAnalogLane - 5, fmt::format("{:.3g} V", lo), Align::Right);
 }
 
 // Ticks at multiples of the step, labelled in time from the run's start.
-void draw_axis(Canvas &c, Window w, uint64_t tcy_ps, int top, int bottom) {
+void draw_axis(Context *cr, Window w, uint64_t tcy_ps, int top, int bottom) {
     double t0 = static_cast<double>(w.begin) * static_cast<double>(tcy_ps) * 1e-12;
     double seconds = static_cast<double>(w.end - w.begin) * static_cast<double>(tcy_ps) * 1e-12;
     double step = tick_step(seconds);
     bool ms = step >= 1e-3;
-    c.hline(kLeft, kLeft + kPlotColumns - 1, bottom, kInk);
+    font(cr, 10);
     for (auto k = static_cast<long long>(std::ceil(t0 / step - 1e-9)); k * step - t0 <= seconds * (1 + 1e-12); ++k) {
-        int x = kLeft + static_cast<int>(std::lround((k * step - t0) / seconds * (kPlotColumns - 1)));
-        c.vline(x, top, bottom - 1, kGrid);
-        c.vline(x, bottom, bottom + 3, kInk);
-        std::string label = format("%.10g", k * step * (ms ? 1e3 : 1e6));
-        c.text(x - Canvas::text_width(label) / 2, bottom + 6, label, kInk);
+        int x = kPlotLeft + static_cast<int>(std::lround((k * step - t0) / seconds * (kPlotColumns - 1)));
+        colour(cr, kGrid);
+        vline(cr, x, top, bottom - 1);
+        colour(cr, kInk);
+        vline(cr, x, bottom, bottom + 3);
+        text(cr, x + 0.5, bottom + 15, fmt::format("{:.10g}", k * step * (ms ? 1e3 : 1e6)), Align::Centre);
     }
-    c.text(kLeft + kPlotColumns - Canvas::text_width(ms ? "ms" : "us"), bottom + 18, ms ? "ms" : "us", kInk);
+    hline(cr, kPlotLeft, kPlotLeft + kPlotColumns - 1, bottom);
+    text(cr, kPlotLeft + kPlotColumns, bottom + 27, ms ? "ms" : "us", Align::Right);
+}
+
+void draw_lane(Context *cr, const PlotTrace &t, Window w, int top) {
+    colour(cr, kRule);
+    hline(cr, kPlotLeft, kPlotLeft + kPlotColumns - 1, top);
+    colour(cr, kInk);
+    font(cr, 11);
+    text(cr, 6, top + lane_height(t) / 2 + 4, t.name, Align::Left);
+    if (t.digital)
+        draw_digital(cr, *t.digital, w, top);
+    else
+        draw_analog(cr, *t.analog, w, top);
 }
 
 } // namespace
@@ -77,25 +142,25 @@ double tick_step(double seconds) {
                 return decade * m;
 }
 
-IndexedImage render_plot(const std::vector<PlotTrace> &traces, Window w, uint64_t tcy_ps, const std::string &title) {
+Picture render_plot(const std::vector<PlotTrace> &traces, Window w, uint64_t tcy_ps, const std::string &title) {
     int lanes = 0;
     for (const PlotTrace &t : traces)
         lanes += lane_height(t);
-    Canvas c(kLeft + kPlotColumns + kRight, kTitle + lanes + kAxis, kBackground);
-    c.text(kLeft, 6, title, kInk);
-    int bottom = kTitle + lanes;
-    draw_axis(c, w, tcy_ps, kTitle, bottom);
-    int top = kTitle;
+    Picture picture(kPlotLeft + kPlotColumns + kRight, kPlotTop + lanes + kAxis);
+    auto cr = picture.draw();
+    colour(cr.get(), kBackground);
+    cairo_paint(cr.get());
+    colour(cr.get(), kInk);
+    font(cr.get(), 12);
+    text(cr.get(), kPlotLeft, 15, title, Align::Left);
+    int bottom = kPlotTop + lanes;
+    draw_axis(cr.get(), w, tcy_ps, kPlotTop, bottom);
+    int top = kPlotTop;
     for (const PlotTrace &t : traces) {
-        c.hline(kLeft, kLeft + kPlotColumns - 1, top, kRule);
-        c.text(6, top + lane_height(t) / 2 - 3, t.name, kInk);
-        if (t.digital)
-            draw_digital(c, *t.digital, w, top);
-        else
-            draw_analog(c, *t.analog, w, top);
+        draw_lane(cr.get(), t, w, top);
         top += lane_height(t);
     }
-    return c.image(kPalette);
+    return picture;
 }
 
 } // namespace scope

@@ -1,33 +1,38 @@
-// A minimal PNG writer (ISO/IEC 15948, RFC 1950/1951): an 8-bit indexed
-// image with its palette, the pixel rows in one zlib stream compressed
-// with fixed-Huffman deflate blocks and greedy LZ77 matches.  Waveforms are
-// long runs of one colour, so matches at distance 1 and one row up do most
-// of the work.
+// A picture to draw on with Cairo, and its PNG (Cairo's writer, libpng
+// underneath): 8-bit RGB, no alpha, no time stamp, so the same drawing
+// gives the same bytes.
 #pragma once
 
+#include <cairo.h>
+
 #include <array>
-#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace scope {
 
 using Bytes = std::vector<uint8_t>;
+using Rgb = std::array<uint8_t, 3>;
 
-uint32_t crc32(const uint8_t *data, std::size_t n, uint32_t crc = 0);
-uint32_t adler32(const uint8_t *data, std::size_t n);
+class Picture {
+public:
+    // Throws std::invalid_argument for a size that is not positive, or one
+    // Cairo cannot make.
+    Picture(int width, int height);
+    int width() const;
+    int height() const;
+    // A context drawing on the picture; Cairo keeps the picture alive as long.
+    std::unique_ptr<cairo_t, void (*)(cairo_t *)> draw();
+    Rgb at(int x, int y) const;
+    // Cairo's API takes no const even where it only reads.
+    cairo_surface_t *surface() const { return surface_.get(); }
 
-// A zlib stream (CMF/FLG, deflate, Adler-32) that inflates to `raw`.
-Bytes zlib_compress(const Bytes &raw);
-
-struct IndexedImage {
-    int width = 0, height = 0;
-    std::vector<std::array<uint8_t, 3>> palette; // RGB, at most 256
-    std::vector<uint8_t> pixels;                 // row by row, palette indices
+private:
+    std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t *)> surface_;
 };
 
-// Throws std::invalid_argument for an empty image, a pixel count that does
-// not match, an empty or oversized palette, or an index outside it.
-Bytes encode_png(const IndexedImage &image);
+// Throws std::runtime_error with Cairo's reason if it cannot write one.
+Bytes encode_png(const Picture &picture);
 
 } // namespace scope

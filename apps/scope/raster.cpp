@@ -1,56 +1,9 @@
 #include "scope/raster.h"
 
-#include "scope/font.h"
-
 #include <algorithm>
 #include <stdexcept>
 
 namespace scope {
-
-Canvas::Canvas(int width, int height, uint8_t background)
-    : width_(width), height_(height),
-      pixels_(static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(height, 0)),
-              background) {
-    if (width <= 0 || height <= 0)
-        throw std::invalid_argument("canvas: width and height must be positive");
-}
-
-std::size_t Canvas::index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-}
-
-void Canvas::set(int x, int y, uint8_t colour) {
-    if (x >= 0 && x < width_ && y >= 0 && y < height_)
-        pixels_[index(x, y)] = colour;
-}
-
-void Canvas::hline(int x0, int x1, int y, uint8_t colour) {
-    for (int x = std::min(x0, x1); x <= std::max(x0, x1); ++x)
-        set(x, y, colour);
-}
-
-void Canvas::vline(int x, int y0, int y1, uint8_t colour) {
-    for (int y = std::min(y0, y1); y <= std::max(y0, y1); ++y)
-        set(x, y, colour);
-}
-
-int Canvas::text(int x, int y, std::string_view s, uint8_t colour) {
-    for (char c : s) {
-        const auto &rows = glyph(c);
-        for (int r = 0; r < kGlyphHeight; ++r)
-            for (int col = 0; col < kGlyphWidth; ++col)
-                if (rows[static_cast<std::size_t>(r)] & (0x10 >> col))
-                    set(x + col, y + r, colour);
-        x += kGlyphWidth + 1;
-    }
-    return x;
-}
-
-int Canvas::text_width(std::string_view s) { return static_cast<int>(s.size()) * (kGlyphWidth + 1) - 1; }
-
-IndexedImage Canvas::image(std::vector<std::array<uint8_t, 3>> palette) const {
-    return IndexedImage{width_, height_, std::move(palette), pixels_};
-}
 
 namespace {
 

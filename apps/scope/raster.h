@@ -1,38 +1,12 @@
-// Rasterising: a canvas of palette indices with lines and text, and the
-// reduction of a recorded trace to one span per pixel column.
+// Rasterising: the reduction of a recorded trace to one span per pixel
+// column, so that a pulse shorter than a column still shows.
 #pragma once
 
-#include "scope/png.h"
 #include "io/recorder.h"
 
-#include <string_view>
 #include <vector>
 
 namespace scope {
-
-class Canvas {
-public:
-    Canvas(int width, int height, uint8_t background);
-    int width() const { return width_; }
-    int height() const { return height_; }
-    uint8_t at(int x, int y) const { return pixels_.at(index(x, y)); }
-
-    // Everything is clipped to the canvas; ends are inclusive.
-    void set(int x, int y, uint8_t colour);
-    void hline(int x0, int x1, int y, uint8_t colour);
-    void vline(int x, int y0, int y1, uint8_t colour);
-    // The 5x7 font, one pixel between characters; returns the x after it.
-    int text(int x, int y, std::string_view s, uint8_t colour);
-    static int text_width(std::string_view s);
-
-    IndexedImage image(std::vector<std::array<uint8_t, 3>> palette) const;
-
-private:
-    std::size_t index(int x, int y) const;
-
-    int width_, height_;
-    std::vector<uint8_t> pixels_;
-};
 
 // The cycles a picture shows: [begin, end).
 struct Window {

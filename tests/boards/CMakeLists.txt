@@ -14,8 +14,10 @@ target_compile_definitions(test_boards PRIVATE SLAVE_FIRMWARE="${PROJECT_BINARY_
 add_dependencies(test_boards slave)
 gtest_discover_tests(test_boards PROPERTIES LABELS unit)
 
+# libpng (libpng-dev) reads the scope's PNGs back.
+find_package(PNG REQUIRED)
 add_executable(test_scope test_scope.cpp)
-target_link_libraries(test_scope PRIVATE scopelib GTest::gtest_main)
+target_link_libraries(test_scope PRIVATE scopelib PNG::PNG GTest::gtest_main)
 target_compile_definitions(test_scope PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_scope boards_pwm3)
 gtest_discover_tests(test_scope PROPERTIES LABELS unit)

@@ -2,7 +2,7 @@
 """End-to-end checks of apps/scope.  Usage: scope_check.py CHECK SCOPE [ARGS...]
   help                      --help lists every option and signal name
   table FW PERIOD_TCY       three PWM rows each of period and width, periods PERIOD_TCY
-  png FW                    the PNG decodes (zlib, struct): chunk CRCs, size, both trace colours
+  png FW                    the PNG decodes (zlib, struct): chunk CRCs, size, both trace colours, text
   vcd FW                    wires for pins, reals for analog signals
   deterministic FW [BOARD SECONDS]  two runs, and one without spin fast-forward, give the same
                             outputs (default: the silent board for 0.1 s)
@@ -83,25 +83,53 @@ def png_chunks(data):
     return chunks
 
 
+def paeth(a, b, c):
+    p = a + b - c
+    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+    return a if pa <= pb and pa <= pc else b if pb <= pc else c
+
+
+def unfilter(raw, w, h, bpp):
+    """The pixel rows of an inflated IDAT stream (PNG specification, 9: filters
+    0 to 4, each byte predicted from the left, above and upper-left bytes)."""
+    stride, rows, prev = w * bpp, [], bytearray(w * bpp)
+    for y in range(h):
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        if kind > 4:
+            fail(f"row {y} has filter type {kind}")
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            line[i] = (line[i] + (0, a, b, (a + b) // 2, paeth(a, b, c))[kind]) & 0xFF
+        rows.append(bytes(line))
+        prev = line
+    return rows
+
+
+DIGITAL, ANALOG = (20, 60, 170), (200, 40, 30)  # apps/scope/plot.h
+
+
 def png_decodes(scope, fw):
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "s.png")
         run([scope, *SILENT, "--firmware", fw, "--seconds", "0.1", "--png", path, "--trace", "RC0,RC1,servo0"])
         data = open(path, "rb").read()
     chunks = png_chunks(data)
-    if [k for k, _ in chunks] != [b"IHDR", b"PLTE", b"IDAT", b"IEND"]:
-        fail(f"chunks {[k for k, _ in chunks]}")
+    kinds = [k for k, _ in chunks]
+    if kinds[0] != b"IHDR" or kinds[-1] != b"IEND" or b"IDAT" not in kinds:
+        fail(f"chunks {kinds}")
     w, h, depth, ctype = struct.unpack(">IIBB", chunks[0][1][:10])
-    raw = zlib.decompress(chunks[2][1])
-    if (depth, ctype) != (8, 3) or len(raw) != h * (w + 1):
+    raw = zlib.decompress(b"".join(body for k, body in chunks if k == b"IDAT"))
+    # 100 px of names, 1000 columns, 16 px margin; title 20, lanes 28 + 28 + 72, axis 30.
+    if (w, h, depth, ctype) != (1116, 178, 8, 2) or len(raw) != h * (3 * w + 1):
         fail(f"{w}x{h} depth {depth} type {ctype}: {len(raw)} bytes of rows")
-    rows_ = [raw[y * (w + 1):(y + 1) * (w + 1)] for y in range(h)]
-    if any(r[0] != 0 for r in rows_):
-        fail("a row with a filter other than none")
-    colours = {p for r in rows_ for p in r[1:]}
-    if not {1, 3, 4} <= colours:
-        fail(f"colours used {sorted(colours)}: text, digital or analog trace missing")
-    print(f"ok: {w}x{h} PNG of {len(data)} bytes decodes, {len(colours)} colours")
+    rows = unfilter(raw, w, h, 3)
+    colours = {r[i:i + 3] for r in rows for i in range(0, len(r), 3)}
+    # The names left of the lanes are black text, anti-aliased.
+    dark = sum(1 for r in rows for i in range(0, 3 * 94, 3) if max(r[i:i + 3]) < 100)
+    if bytes(DIGITAL) not in colours or bytes(ANALOG) not in colours or dark < 100:
+        fail(f"{len(colours)} colours, {dark} dark pixels of names: text, digital or analog trace missing")
+    print(f"ok: {w}x{h} PNG of {len(data)} bytes decodes, {len(colours)} colours, {dark} dark pixels of names")
 
 
 def vcd_declares(scope, fw):

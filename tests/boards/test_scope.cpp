@@ -1,6 +1,7 @@
-// The scope's pure parts: PWM statistics from edges, CRC-32 / Adler-32 and
-// the PNG's structure, rasterising traces into columns, the time axis, the
-// options; and the analog recorder behind its analog traces.
+// The scope's pure parts: PWM statistics from edges, the picture and its
+// PNG (decoded here with libpng), rasterising traces into columns, the
+// plot's lanes and time axis, the options; and the analog recorder behind
+// its analog traces.
 #include "scope/bench.h"
 #include "scope/options.h"
 #include "scope/plot.h"
@@ -10,7 +11,10 @@
 #include "io/recorder.h"
 
 #include <gtest/gtest.h>
+#include <png.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -19,9 +23,31 @@ using pic18::Edge;
 
 namespace {
 
-uint32_t be32(const Bytes &b, std::size_t at) {
-    return uint32_t(b[at]) << 24 | uint32_t(b[at + 1]) << 16 | uint32_t(b[at + 2]) << 8 | b[at + 3];
+// The PNG decoded by libpng to 8-bit RGB rows.
+struct Decoded {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgb;
+    Rgb at(int x, int y) const {
+        std::size_t i =
+            3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+        return {rgb[i], rgb[i + 1], rgb[i + 2]};
+    }
+};
+
+Decoded decode(const Bytes &png) {
+    png_image im{};
+    im.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_memory(&im, png.data(), png.size()))
+        throw std::runtime_error(im.message);
+    im.format = PNG_FORMAT_RGB;
+    Decoded d{static_cast<int>(im.width), static_cast<int>(im.height), std::vector<uint8_t>(PNG_IMAGE_SIZE(im))};
+    if (!png_image_finish_read(&im, nullptr, d.rgb.data(), 0, nullptr))
+        throw std::runtime_error(im.message);
+    return d;
 }
+
+// Text is black ink, anti-aliased; no trace colour is this dark.
+bool is_dark(Rgb c) { return std::max({c[0], c[1], c[2]}) < 100; }
 
 std::string message(const std::vector<std::string> &args) {
     try {
@@ -58,63 +84,38 @@ TEST(PwmStats, APinHighFromTheStartHasNoFirstWidth) {
     EXPECT_EQ(none.period.jitter(), 0u);
 }
 
-// The check values of the two checksums' specifications' usual test strings.
-TEST(Png, ChecksumsOfKnownStrings) {
-    std::string a = "123456789", b = "Wikipedia";
-    EXPECT_EQ(crc32(reinterpret_cast<const uint8_t *>(a.data()), a.size()), 0xCBF43926u);
-    EXPECT_EQ(adler32(reinterpret_cast<const uint8_t *>(b.data()), b.size()), 0x11E60398u);
-    EXPECT_EQ(adler32(nullptr, 0), 1u);
-    // Longer than the 5552 bytes between reductions.
-    Bytes ff(100000, 0xFF);
-    uint32_t s1 = (1 + 100000u * 255) % 65521, s2 = 0;
-    for (uint64_t k = 1; k <= 100000; ++k)
-        s2 = static_cast<uint32_t>((s2 + 1 + k * 255) % 65521);
-    EXPECT_EQ(adler32(ff.data(), ff.size()), s2 << 16 | s1);
+// A white picture with two rectangles: libpng reads back its size and
+// every pixel, and an RGB picture gives an 8-bit RGB PNG (colour type 2).
+TEST(Png, LibpngReadsBackEveryPixel) {
+    Picture p(7, 5);
+    auto cr = p.draw();
+    cairo_set_source_rgb(cr.get(), 1, 1, 1);
+    cairo_paint(cr.get());
+    cairo_set_source_rgb(cr.get(), 1, 0, 0);
+    cairo_rectangle(cr.get(), 1, 1, 2, 3);
+    cairo_fill(cr.get());
+    cairo_set_source_rgb(cr.get(), 0, 0, 1);
+    cairo_rectangle(cr.get(), 6, 0, 1, 5);
+    cairo_fill(cr.get());
+    EXPECT_EQ(p.at(2, 3), (Rgb{255, 0, 0}));
+    EXPECT_EQ(p.at(3, 3), (Rgb{255, 255, 255}));
+    EXPECT_EQ(p.at(6, 4), (Rgb{0, 0, 255}));
+    Bytes png = encode_png(p);
+    // After the signature (8), IHDR's length and type (8), width and height (8):
+    EXPECT_EQ(png[8 + 8 + 8], 8); // bit depth
+    EXPECT_EQ(png[8 + 8 + 9], 2); // colour type: RGB
+    Decoded d = decode(png);
+    ASSERT_EQ(d.width, 7);
+    ASSERT_EQ(d.height, 5);
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 7; ++x)
+            EXPECT_EQ(d.at(x, y), p.at(x, y)) << x << "," << y;
 }
 
-TEST(Png, ChunksHeaderAndZlibFraming) {
-    IndexedImage im{3, 2, {{0, 0, 0}, {255, 0, 0}}, {0, 1, 0, 1, 1, 1}};
-    Bytes png = encode_png(im);
-    EXPECT_EQ(Bytes(png.begin(), png.begin() + 8), (Bytes{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'}));
-    std::vector<std::string> types;
-    std::size_t at = 8;
-    while (at < png.size()) {
-        uint32_t n = be32(png, at);
-        types.emplace_back(png.begin() + static_cast<long>(at) + 4, png.begin() + static_cast<long>(at) + 8);
-        EXPECT_EQ(be32(png, at + 8 + n), crc32(png.data() + at + 4, n + 4)) << types.back();
-        if (types.back() == "IHDR") {
-            EXPECT_EQ(be32(png, at + 8), 3u);
-            EXPECT_EQ(be32(png, at + 12), 2u);
-            EXPECT_EQ(png[at + 16], 8);
-            EXPECT_EQ(png[at + 17], 3);
-        }
-        if (types.back() == "IDAT") {
-            EXPECT_EQ((png[at + 8] * 256 + png[at + 9]) % 31, 0);
-            Bytes raw{0, 0, 1, 0, 0, 1, 1, 1};
-            EXPECT_EQ(be32(png, at + 8 + n - 4), adler32(raw.data(), raw.size()));
-        }
-        at += 12 + n;
-    }
-    EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "PLTE", "IDAT", "IEND"}));
-}
-
-// Long runs shrink to a few bytes; a byte sequence without repeats costs
-// about its own length (8 or 9 bits a literal).
-TEST(Png, DeflateCompressesRuns) {
-    EXPECT_LT(zlib_compress(Bytes(100000, 7)).size(), 1200u);
-    Bytes ramp;
-    for (int i = 0; i < 256; ++i)
-        ramp.push_back(static_cast<uint8_t>(i));
-    std::size_t n = zlib_compress(ramp).size();
-    EXPECT_GT(n, 256u);
-    EXPECT_LT(n, 300u);
-}
-
-TEST(Png, BadImagesAreRefused) {
-    EXPECT_THROW(encode_png({0, 1, {{0, 0, 0}}, {}}), std::invalid_argument);
-    EXPECT_THROW(encode_png({2, 2, {{0, 0, 0}}, {0, 0, 0}}), std::invalid_argument);
-    EXPECT_THROW(encode_png({1, 1, {}, {0}}), std::invalid_argument);
-    EXPECT_THROW(encode_png({1, 1, {{0, 0, 0}}, {1}}), std::invalid_argument);
+TEST(Png, BadPicturesAreRefused) {
+    EXPECT_THROW(Picture(0, 1), std::invalid_argument);
+    EXPECT_THROW(Picture(3, -1), std::invalid_argument);
+    EXPECT_THROW(Picture(1, 1).at(1, 0), std::out_of_range);
 }
 
 // Ten columns of 10 cycles: an edge inside a column shows both levels.
@@ -139,7 +140,6 @@ TEST(Raster, AnalogColumnsSpanTheirMinAndMax) {
     EXPECT_THROW(analog_columns({}, {0, 50}, 5), std::invalid_argument);
 }
 
-// The glyph of '1': its stem in the middle column, its foot three wide.
 // A window of 50 cycles from cycle 50 over five columns: the level and the
 // value held at its begin come from before it.
 TEST(Raster, ColumnsOfAWindow) {
@@ -157,17 +157,6 @@ TEST(Raster, ColumnsOfAWindow) {
     EXPECT_THROW(digital_columns(false, {}, {50, 50}, 5), std::invalid_argument);
 }
 
-TEST(Raster, TextDrawsTheFontsGlyphs) {
-    Canvas c(20, 10, 0);
-    EXPECT_EQ(c.text(1, 1, "1", 5), 7);
-    for (int r = 1; r <= 7; ++r)
-        EXPECT_EQ(c.at(3, r), 5) << r;
-    EXPECT_EQ(c.at(2, 7), 5);
-    EXPECT_EQ(c.at(4, 7), 5);
-    EXPECT_EQ(c.at(1, 4), 0);
-    EXPECT_EQ(Canvas::text_width("abc"), 17);
-}
-
 TEST(Plot, TickStepsAreOneTwoOrFive) {
     EXPECT_DOUBLE_EQ(tick_step(1.0), 0.1);
     EXPECT_DOUBLE_EQ(tick_step(0.5), 0.05);
@@ -175,6 +164,13 @@ TEST(Plot, TickStepsAreOneTwoOrFive) {
     EXPECT_NEAR(tick_step(0.0021), 0.0005, 1e-15);
 }
 
+// RC0 rises at cycle 500 of a 1000-cycle window over 1000 columns, so
+// column x shows cycle x: low up to column 499, high from 500. The lane
+// starts at row 20; high is drawn on rows 24-25, low on 40-41. servo0 is
+// 1.0 V, then 2.0 V from cycle 600: its lane (row 48 on) scales 1.0..2.0 V
+// to y 114.5..52.5, where the 1.5-pixel line covers rows 114 and 52 whole.
+// The riser of the edge is in column 500, between the levels (row 33).
+// Columns 250, 350, 750 and 850 are clear of the ticks (every 99.9 columns).
 TEST(Plot, LanesForEachTrace) {
     pic18::Pin pin("RC0");
     pic18::EdgeRecorder rec(pin, "RC0");
@@ -184,10 +180,56 @@ TEST(Plot, LanesForEachTrace) {
     pic18::AnalogRecorder a(net, "servo0", 10);
     net.drive(600, 2.0, 100);
     a.finish(1000);
-    IndexedImage im = render_plot({{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}}, {0, 1000}, 100'000, "t");
-    EXPECT_EQ(im.width, 100 + kPlotColumns + 16);
-    EXPECT_EQ(im.height, 20 + 28 + 72 + 30);
-    EXPECT_NO_THROW(encode_png(im));
+    Picture p = render_plot({{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}}, {0, 1000}, 100'000, "t");
+    EXPECT_EQ(p.width(), 100 + kPlotColumns + 16);
+    EXPECT_EQ(p.height(), 20 + 28 + 72 + 30);
+    const Rgb white{255, 255, 255};
+    EXPECT_EQ(p.at(kPlotLeft + 250, 41), kDigitalInk);
+    EXPECT_EQ(p.at(kPlotLeft + 250, 25), white);
+    EXPECT_EQ(p.at(kPlotLeft + 750, 25), kDigitalInk);
+    EXPECT_EQ(p.at(kPlotLeft + 750, 41), white);
+    EXPECT_EQ(p.at(kPlotLeft + 500, 33), kDigitalInk); // the riser, in the first high column
+    EXPECT_EQ(p.at(kPlotLeft + 499, 33), white);
+    EXPECT_EQ(p.at(kPlotLeft + 350, 114), kAnalogInk);
+    EXPECT_EQ(p.at(kPlotLeft + 350, 52), white);
+    EXPECT_EQ(p.at(kPlotLeft + 850, 52), kAnalogInk);
+    EXPECT_EQ(p.at(kPlotLeft + 850, 114), white);
+}
+
+// The names are drawn in the label column, the title above the lanes.
+TEST(Plot, LabelsAreText) {
+    pic18::Pin pin("RC0");
+    pic18::EdgeRecorder rec(pin, "RC0");
+    Picture p = render_plot({{"RC0", &rec, nullptr}}, {0, 1000}, 100'000, "board slave");
+    auto dark = [&p](int x0, int x1, int y0, int y1) {
+        int n = 0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+                n += is_dark(p.at(x, y));
+        return n;
+    };
+    EXPECT_GT(dark(0, kPlotLeft - 6, kPlotTop, kPlotTop + kDigitalLane), 10);
+    EXPECT_GT(dark(kPlotLeft, kPlotLeft + 200, 0, kPlotTop), 20);
+    EXPECT_EQ(dark(kPlotLeft + 300, kPlotLeft + 600, 0, kPlotTop), 0);
+}
+
+// Same traces, same bytes: the PNG depends on nothing but its inputs.
+TEST(Plot, SameInputsGiveTheSameBytes) {
+    pic18::Pin pin("RC1");
+    pic18::EdgeRecorder rec(pin, "RC1");
+    for (uint64_t c = 100; c < 100'000; c += 1'337)
+        pin.drive_external(c, (c / 1'337) % 2 == 0);
+    pic18::AnalogNet net("AN0");
+    net.drive(
+        0, [](uint64_t c) { return 1.5 + 0.5 * std::sin(static_cast<double>(c) * 1e-4); }, 100);
+    pic18::AnalogRecorder a(net, "AN0", 10);
+    a.finish(100'000);
+    std::vector<PlotTrace> traces{{"RC1", &rec, nullptr}, {"AN0", nullptr, &a}};
+    Bytes first = encode_png(render_plot(traces, {0, 100'000}, 100'000, "twice"));
+    Bytes second = encode_png(render_plot(traces, {0, 100'000}, 100'000, "twice"));
+    EXPECT_EQ(first, second);
+    EXPECT_NE(first, encode_png(render_plot(traces, {0, 100'000}, 100'000, "thrice")));
+    EXPECT_EQ(decode(first).width, 100 + kPlotColumns + 16);
 }
 
 TEST(ScopeOptions, DefaultsAndValues) {
@@ -247,7 +289,8 @@ TEST(ScopeOptions, UnitPrefixesNameTheRobotsUnits) {
     EXPECT_EQ(board_units("slave-silent"), 1);
     EXPECT_EQ(message({"--board", "robot", "--trace", "RC0"}),
               "signal 'RC0' needs a unit prefix on board robot (u0.RC0 .. u7.RC0)");
-    EXPECT_EQ(message({"--trace", "u1.FL"}), "signal 'u1.FL': board slave has one unit, name its signals plainly ('FL')");
+    EXPECT_EQ(message({"--trace", "u1.FL"}),
+              "signal 'u1.FL': board slave has one unit, name its signals plainly ('FL')");
     EXPECT_EQ(message({"--trace", "u9.FL", "--board", "robot"}), "signal 'u9.FL': board robot has units u0..u7");
     EXPECT_EQ(message({"--trace", "u1.XX", "--board", "robot"}).substr(0, 35), "unknown signal 'u1.XX' in --trace (");
     EXPECT_EQ(message({"--board", "robot", "--scu", "1"}),
@@ -275,7 +318,8 @@ TEST(AnalogRecorder, SamplesTheDriveInForceOnTheGrid) {
     pic18::AnalogNet net("x");
     pic18::AnalogRecorder r(net, "x", 10);
     net.drive(5, 1.0, 100);
-    net.drive(23, [](uint64_t c) { return static_cast<double>(c); }, 100);
+    net.drive(
+        23, [](uint64_t c) { return static_cast<double>(c); }, 100);
     net.drive(47, 0.5, 100);
     net.release(60);
     r.finish(80);
