@@ -6,7 +6,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-add_library(scopelib STATIC pwm_stats.cpp png.cpp raster.cpp plot.cpp options.cpp bench.cpp)
+add_library(scopelib STATIC pwm_stats.cpp png.cpp raster.cpp plot.cpp options.cpp output_file.cpp bench.cpp)
 target_include_directories(scopelib PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(scopelib PUBLIC pic18boards pic18cli PkgConfig::CAIRO PRIVATE fmt::fmt)
 target_compile_options(scopelib PRIVATE -Wall -Wextra)

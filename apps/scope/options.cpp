@@ -176,10 +176,10 @@ and jitter (max - min), in us and in Tcy.  Then the master's traffic, each
 unit's last sensor packet 0, the CAN bus's frames and load, and each MCU's
 summary.
 
-Exit status: 0 after a run; 1 for an unusable firmware file or a firmware
-fault; 2 for a usage error (unknown option, bad number, unknown board or
-signal, a window outside the run, a file that cannot be written).  Errors are
-one line on stderr.)";
+Exit status: 0 after a run; 1 for an unusable firmware file, a firmware
+fault or an output file that cannot be written to the end; 2 for a usage
+error (unknown option, bad number, unknown board or signal, a window outside
+the run, a file that cannot be opened).  Errors are one line on stderr.)";
 
 // The options in the order --help lists them; each callback checks its
 // value as it comes, finish() what needs several.
