@@ -2,6 +2,7 @@
 // channels, write the recording as a VCD and a PNG.
 #include "scope/bench.h"
 #include "scope/options.h"
+#include "scope/output_file.h"
 #include "scope/plot.h"
 #include "scope/pwm_stats.h"
 #include "protocol.h"
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 using namespace scope;
 
@@ -189,17 +191,14 @@ uint64_t to_cycles(double seconds, uint64_t tcy_ps) {
 }
 
 // The VCD and the PNG show the window [from, to] of the run.
-void write_outputs(Bench &b, const ScopeOptions &o, std::ofstream *vcd, std::ofstream *png, Window w) {
+void write_outputs(Bench &b, const ScopeOptions &o, std::ofstream *vcd, OutputFile *png, Window w) {
     uint64_t tcy_ps = b.rig().mcu().tcy_ps();
     if (vcd)
         pic18::write_vcd(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
-    if (png) {
-        Bytes bytes = encode_png(render_plot(b.traces(), w, tcy_ps, title(o, b)));
-        png->write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    }
-    for (std::ofstream *f : {vcd, png})
-        if (f && !f->flush())
-            throw pic18::SimError("writing an output file failed");
+    if (png)
+        png->write_and_close(encode_png(render_plot(b.traces(), w, tcy_ps, title(o, b))));
+    if (vcd && !vcd->flush())
+        throw pic18::SimError("writing an output file failed");
 }
 
 void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
@@ -219,7 +218,9 @@ void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
 
 int run(const ScopeOptions &o) {
     auto vcd = open_output(o.vcd_path);
-    auto png = open_output(o.png_path);
+    std::optional<OutputFile> png;
+    if (!o.png_path.empty())
+        png.emplace(o.png_path);
     auto wall = std::chrono::steady_clock::now();
     Bench b(o);
     uint64_t tcy_ps = b.rig().mcu().tcy_ps();
@@ -237,7 +238,7 @@ int run(const ScopeOptions &o) {
     for (int u = 0; u < b.units(); ++u)
         pic18::print_mcu_summary(std::cout, b.rig().unit(u).mcu(), end);
     std::cout.flush();
-    write_outputs(b, o, vcd.get(), png.get(), w);
+    write_outputs(b, o, vcd.get(), png ? &*png : nullptr, w);
     print_pwm_in_short(b, static_cast<double>(tcy_ps) * 1e-6);
     print_units_in_short(b);
     std::printf("wall time %.3f s, real-time factor %.2f\n", wall_s, o.seconds / wall_s);

@@ -45,6 +45,9 @@ scope_test(unwritable_vcd ${scope_error} 2 "cannot write /nonexistent/s.vcd"
            --firmware ${pwm3} --vcd /nonexistent/s.vcd)
 scope_test(unwritable_png ${scope_error} 2 "cannot write /nonexistent/s.png"
            --firmware ${pwm3} --png /nonexistent/s.png)
+# Opened, but full when the picture is written after the run: the file and the cause.
+scope_test(full_png ${scope_error} 1 "^scope: cannot write /dev/full: No space left on device$"
+           --board slave-silent --firmware ${pwm3} --seconds 0.01 --png /dev/full)
 scope_test(missing_firmware ${scope_error} 1 "nope.so: cannot open" --firmware ${CMAKE_CURRENT_BINARY_DIR}/nope.so)
 scope_test(bad_scu ${scope_error} 2 "--scu wants an SCU id 0..7, not '9'" --scu 9)
 scope_test(robot_scu ${scope_error} 2 "--scu is for the one-unit boards. board robot has SCU ids 0..7"
