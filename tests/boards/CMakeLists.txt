@@ -32,6 +32,8 @@ function(scope_test name)
   set_tests_properties(cli_scope_${name} PROPERTIES LABELS cli)
 endfunction()
 scope_test(help ${scope_check} help ${scope})
+scope_test(help_matches_doc ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/cli_check.py help ${scope}
+           ${PROJECT_SOURCE_DIR}/docs/scope.md)
 scope_test(table ${scope_check} table ${scope} ${pwm3} 200016)
 scope_test(png ${scope_check} png ${scope} ${pwm3})
 scope_test(vcd ${scope_check} vcd ${scope} ${pwm3})

@@ -15,7 +15,8 @@ function(cli_test name)
   set_tests_properties(cli_${name} PROPERTIES LABELS cli)
 endfunction()
 
-cli_test(help help ${sim})
+# --help lists the options of docs/runner.md's table, no more, no fewer.
+cli_test(help help ${sim} ${PROJECT_SOURCE_DIR}/docs/runner.md)
 cli_test(unknown_option error ${sim} 2 "unknown option '--frobnicate'" ${fil}/fil_t0_toggle.so --cycles 10 --frobnicate)
 cli_test(no_duration error ${sim} 2 "exactly one of --cycles N and --seconds S" ${fil}/fil_t0_toggle.so)
 cli_test(bad_cycles error ${sim} 2 "--cycles wants a whole number" ${fil}/fil_t0_toggle.so --cycles 12x)

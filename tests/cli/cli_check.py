@@ -82,15 +82,31 @@ def summary_readable(sim, fw):
     print(r.stdout)
 
 
-def help_lists_options(sim):
-    r = run([sim, "--help"])
+def help_options(text):
+    """The long options --help lists: its lines "  --name ..." and "  -h, --name ..."."""
+    return set(re.findall(r"^  (?:-\w, )?(--[\w-]+)", text, re.M))
+
+
+def doc_options(path):
+    """The long options of a doc's option table: the first cell's `--name ...` codes."""
+    names = set()
+    for line in open(path):
+        if line.startswith("| `-"):
+            names |= set(re.findall(r"`(?:-\w`, `)?(--[\w-]+)", line.split("|")[1]))
+    return names
+
+
+def help_matches_doc(prog, doc):
+    """--help exits 0, writes nothing on stderr, and lists exactly the options of
+    the doc's table."""
+    r = run([prog, "--help"])
     if r.returncode != 0 or r.stderr:
         fail(f"--help: exit {r.returncode}, stderr {r.stderr!r}")
-    for opt in ("--cycles", "--seconds", "--fosc", "--vcd", "--trace", "--json", "--no-spin-ff", "--help",
-                "--usart-pty", "--usart-baud", "--pace", "--can-bitrate", "--can-fault", "--can-log"):
-        if opt not in r.stdout:
-            fail(f"--help does not mention {opt}")
-    print("ok: --help lists every option")
+    listed, documented = help_options(r.stdout), doc_options(doc)
+    if len(listed) < 5 or listed != documented:
+        fail(f"--help lists {sorted(listed - documented)} not in {doc}, which has {sorted(documented - listed)} "
+             f"--help does not list")
+    print(f"ok: --help and {os.path.basename(doc)} list the same {len(listed)} options")
 
 
 def adc_diagnostic(sim, fw, wanted_short):
@@ -207,7 +223,7 @@ def main():
     elif check == "adc":
         adc_diagnostic(sim, args[0], args[1])
     elif check == "help":
-        help_lists_options(sim)
+        help_matches_doc(sim, args[0])
     elif check == "can":
         can_bus(sim, args[0], args[1])
     elif check == "summary":
