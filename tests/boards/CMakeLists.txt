@@ -14,8 +14,10 @@ target_compile_definitions(test_boards PRIVATE SLAVE_FIRMWARE="${PROJECT_BINARY_
 add_dependencies(test_boards slave)
 gtest_discover_tests(test_boards PROPERTIES LABELS unit)
 
+# libpng (libpng-dev) reads the scope's PNGs back.
+find_package(PNG REQUIRED)
 add_executable(test_scope test_scope.cpp)
-target_link_libraries(test_scope PRIVATE scopelib GTest::gtest_main)
+target_link_libraries(test_scope PRIVATE scopelib PNG::PNG GTest::gtest_main)
 target_compile_definitions(test_scope PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_scope boards_pwm3)
 gtest_discover_tests(test_scope PROPERTIES LABELS unit)
@@ -30,6 +32,8 @@ function(scope_test name)
   set_tests_properties(cli_scope_${name} PROPERTIES LABELS cli)
 endfunction()
 scope_test(help ${scope_check} help ${scope})
+scope_test(help_matches_doc ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/cli_check.py help ${scope}
+           ${PROJECT_SOURCE_DIR}/docs/scope.md)
 scope_test(table ${scope_check} table ${scope} ${pwm3} 200016)
 scope_test(png ${scope_check} png ${scope} ${pwm3})
 scope_test(vcd ${scope_check} vcd ${scope} ${pwm3})
@@ -43,6 +47,9 @@ scope_test(unwritable_vcd ${scope_error} 2 "cannot write /nonexistent/s.vcd"
            --firmware ${pwm3} --vcd /nonexistent/s.vcd)
 scope_test(unwritable_png ${scope_error} 2 "cannot write /nonexistent/s.png"
            --firmware ${pwm3} --png /nonexistent/s.png)
+# Opened, but full when the picture is written after the run: the file and the cause.
+scope_test(full_png ${scope_error} 1 "^scope: cannot write /dev/full: No space left on device$"
+           --board slave-silent --firmware ${pwm3} --seconds 0.01 --png /dev/full)
 scope_test(missing_firmware ${scope_error} 1 "nope.so: cannot open" --firmware ${CMAKE_CURRENT_BINARY_DIR}/nope.so)
 scope_test(bad_scu ${scope_error} 2 "--scu wants an SCU id 0..7, not '9'" --scu 9)
 scope_test(robot_scu ${scope_error} 2 "--scu is for the one-unit boards. board robot has SCU ids 0..7"
