@@ -2,6 +2,7 @@
 #include "can/candump.h"
 #include "pic18sim/options.h"
 #include "io/recorder.h"
+#include "io/vcd_stream.h"
 #include "pic18sim/summary.h"
 #include "mcu/system.h"
 #include "io/usart_pty.h"

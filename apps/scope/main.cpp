@@ -4,6 +4,7 @@
 #include "scope/options.h"
 #include "scope/plot.h"
 #include "scope/pwm_stats.h"
+#include "io/vcd_stream.h"
 #include "protocol.h"
 #include "pic18sim/summary.h"
 

@@ -8,6 +8,7 @@
 #include "scope/pwm_stats.h"
 #include "scope/raster.h"
 #include "io/recorder.h"
+#include "io/vcd_stream.h"
 
 #include <gtest/gtest.h>
 

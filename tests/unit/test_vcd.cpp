@@ -1,4 +1,5 @@
 #include "io/vcd.h"
+#include "io/vcd_stream.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -268,6 +269,175 @@ TEST_F(VcdFile, SigrokReadsTheWires)
     EXPECT_NE(bits.find("mcu0_RC0:00011111 1\n"), std::string::npos) << bits;
     EXPECT_NE(bits.find("mcu0_RC1:11110000 0\n"), std::string::npos) << bits;
     EXPECT_EQ(bits.find("pot"), std::string::npos) << bits;
+}
+
+// --- VcdStream: the file written window by window from recorders that drop what it took. ---
+
+// A streambuf that only counts: the file of a long run without keeping it.
+class CountingBuf : public std::streambuf {
+public:
+    std::size_t bytes = 0;
+
+protected:
+    int_type overflow(int_type c) override
+    {
+        bytes += traits_type::eq_int_type(c, traits_type::eof()) ? 0 : 1;
+        return traits_type::not_eof(c);
+    }
+    std::streamsize xsputn(const char*, std::streamsize n) override
+    {
+        bytes += static_cast<std::size_t>(n);
+        return n;
+    }
+};
+
+// Two MCUs' pins and an analog net, recorded twice: once streamed and
+// discarded window by window, once whole.  Inside each 100-cycle window
+// the second pin's edges come first (its MCU ran first), so the changes
+// arrive out of time order; there are edges on the boundaries (one recorded
+// before the window it belongs to) and two at
+// one cycle, and a wave sampled on the grid across each boundary.
+struct TwoRecordings {
+    pic18::Pin a{"RC0"}, b{"RC1"};
+    pic18::AnalogNet net{"pot"};
+    pic18::EdgeRecorder ra{a, "mcu0.RC0"}, rb{b, "mcu1.RC0"};
+    pic18::AnalogRecorder rn{net, "pot", 10};
+    pic18::EdgeRecorder wa{a, "mcu0.RC0"}, wb{b, "mcu1.RC0"};
+    pic18::AnalogRecorder wn{net, "pot", 10};
+
+    void window(uint64_t k)
+    {
+        uint64_t t = 100 * k;
+        b.drive_external(t + 50, true);
+        b.drive_external(t + 100, false);  // on the boundary: kept for the next window
+        a.drive_external(t, k % 2 == 0);
+        a.drive_external(t + 10, true);
+        a.drive_external(t + 10, false);
+        net.drive(t + 30, static_cast<double>(k % 3), 100);
+        net.drive(t + 70, [](uint64_t c) { return static_cast<double>(c) / 1000; }, 100);
+    }
+
+    // The streamed file of windows 0..9 (the run ends at cycle 1000).
+    std::string streamed(uint64_t begin, uint64_t end)
+    {
+        std::ostringstream out;
+        pic18::VcdStream vcd(out, k100ns, {&ra, &rb}, {&rn}, begin, end);
+        for (uint64_t k = 0; k < 10; ++k) {
+            window(k);
+            uint64_t boundary = 100 * (k + 1);
+            rn.sample_before(boundary);
+            vcd.write_before(boundary);
+            ra.discard_before(boundary);
+            rb.discard_before(boundary);
+            rn.discard_before(boundary);
+        }
+        rn.finish(1000);
+        vcd.finish(1000);
+        return out.str();
+    }
+
+    std::string whole(uint64_t begin, uint64_t end)
+    {
+        wn.finish(1000);
+        std::ostringstream out;
+        pic18::write_vcd(out, k100ns, {&wa, &wb}, {&wn}, begin, std::min<uint64_t>(end, 1000));
+        return out.str();
+    }
+};
+
+TEST(VcdStream, StreamedFileIsTheWholeRecordingsFile)
+{
+    TwoRecordings r;
+    std::string streamed = r.streamed(0, pic18::VcdStream::kNoEnd);
+    EXPECT_EQ(streamed, r.whole(0, 1000));
+    EXPECT_NE(streamed.find("#50\n1\"\n"), std::string::npos) << streamed;  // mcu1's edge, come first
+    EXPECT_TRUE(r.ra.edges().empty());
+    EXPECT_EQ(r.wa.edges().size(), 10u * 2);  // per window: a rise (at its start or +10) and a fall at +10
+}
+
+TEST(VcdStream, StreamedWindowIsTheWholeRecordingsWindow)
+{
+    TwoRecordings r;
+    std::string streamed = r.streamed(250, 730);
+    EXPECT_EQ(streamed, r.whole(250, 730));
+    EXPECT_NE(streamed.find("$enddefinitions $end\n#250\n$dumpvars\n"), std::string::npos) << streamed;
+    EXPECT_NE(streamed.find("\n#730\n"), std::string::npos);
+    EXPECT_EQ(streamed.find("\n#740\n"), std::string::npos);
+}
+
+// A pin toggling every 7 cycles for 10^6 cycles in windows of 1000: the
+// recorder never holds more than one window's edges, ceil(1000 / 7) = 143,
+// while the file grows as the run goes.
+TEST(VcdStream, ARecorderHoldsOneWindowHoweverLongTheRun)
+{
+    constexpr uint64_t kWindow = 1000, kHalf = 7, kRun = 1000000;
+    pic18::Pin pin("RC0");
+    pic18::EdgeRecorder r(pin, "RC0");
+    CountingBuf buf;
+    std::ostream out(&buf);
+    pic18::VcdStream vcd(out, k100ns, {&r}, {});
+    std::size_t peak = 0, total = 0, after_first = 0;
+    bool level = false;
+    uint64_t next = kHalf;
+    for (uint64_t end = kWindow; end <= kRun; end += kWindow) {
+        for (; next < end; next += kHalf)
+            pin.drive_external(next, level = !level);
+        peak = std::max(peak, r.edges().size());
+        total += r.edges().size();
+        vcd.write_before(end);
+        r.discard_before(end);
+        after_first = after_first ? after_first : buf.bytes;
+    }
+    vcd.finish(kRun);
+    EXPECT_EQ(total, (kRun - 1) / kHalf);
+    EXPECT_LE(peak, 143u);
+    EXPECT_GT(after_first, 0u);
+    EXPECT_GT(buf.bytes, total * std::string("#7\n1!\n").size());
+}
+
+// The lock-step windows rule out an edge before a cut; one is an error at the next cut.
+TEST(VcdStream, AnEdgeBeforeTheCutIsAnError)
+{
+    pic18::Pin pin("RC0");
+    pic18::EdgeRecorder r(pin, "RC0");
+    pin.drive_external(5, true);
+    r.discard_before(10);
+    EXPECT_TRUE(r.edges().empty());
+    pin.drive_external(8, false);
+    try {
+        r.discard_before(20);
+        FAIL() << "no error";
+    } catch (const std::logic_error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "RC0: an edge at cycle 8 was recorded after the recording was cut at cycle 10");
+    }
+}
+
+// Discarding keeps the value held at the cut as the first sample.
+TEST(VcdStream, AnalogDiscardKeepsTheHeldValue)
+{
+    pic18::AnalogNet net("x");
+    net.drive(0, 1.0, 100);
+    pic18::AnalogRecorder a(net, "x", 10);
+    net.drive(5, 2.0, 100);
+    net.drive(15, 3.0, 100);
+    a.discard_before(12);
+    ASSERT_EQ(a.samples().size(), 2u);
+    EXPECT_EQ(a.samples()[0].cycle, 5u);
+    EXPECT_DOUBLE_EQ(a.samples()[0].volts, 2.0);
+    EXPECT_EQ(a.samples()[1].cycle, 15u);
+    a.discard_before(30);
+    ASSERT_EQ(a.samples().size(), 1u);
+    EXPECT_DOUBLE_EQ(a.samples()[0].volts, 3.0);
+    net.drive(20, 4.0, 100);
+    EXPECT_THROW(a.discard_before(40), std::logic_error);
+}
+
+TEST(VcdStream, EmptyWindowIsRefusedBeforeAnythingIsWritten)
+{
+    std::ostringstream out;
+    EXPECT_THROW(pic18::VcdStream(out, k100ns, {}, {}, 10, 10), std::invalid_argument);
+    EXPECT_EQ(out.str(), "");
 }
 
 }  // namespace
