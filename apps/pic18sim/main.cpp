@@ -92,32 +92,49 @@ uint64_t run_length(const RunnerOptions &o) {
     return static_cast<uint64_t>(cycles);
 }
 
-std::vector<std::unique_ptr<EdgeRecorder>> attach_recorders(System &sys, const RunnerOptions &o) {
-    std::vector<std::unique_ptr<EdgeRecorder>> out;
-    for (auto &m : sys.mcus())
-        for (const std::string &p : o.trace_pins)
-            out.push_back(std::make_unique<EdgeRecorder>(m->pin(p), m->name() + "_" + p));
-    return out;
-}
+// The traced pins of every MCU, written to the VCD window by window: the
+// recorders hold one window's edges however long the run.
+struct Trace {
+    std::string path;
+    std::ofstream file; // before vcd: an unfinished stream finishes into it
+    std::vector<std::unique_ptr<EdgeRecorder>> recorders;
+    std::unique_ptr<VcdStream> vcd;
 
-// Opened before the run, so that an unwritable path is said at once.
-std::unique_ptr<std::ofstream> open_trace(const std::string &path) {
-    if (path.empty())
+    // Every MCU has reached `cycle`.
+    void advance(uint64_t cycle) {
+        vcd->write_before(cycle);
+        for (const auto &r : recorders)
+            r->discard_before(cycle);
+        check();
+    }
+    void finish(uint64_t end) {
+        vcd->finish(end);
+        check();
+    }
+    void check() const {
+        if (!file)
+            throw SimError("error writing " + path);
+    }
+};
+
+// The file is opened before the run, so that an unwritable path is said at once.
+std::unique_ptr<Trace> open_trace(System &sys, const RunnerOptions &o) {
+    if (o.vcd_path.empty())
         return nullptr;
-    auto f = std::make_unique<std::ofstream>(path, std::ios::binary);
-    if (!*f)
-        throw SimError("cannot write " + path);
-    return f;
-}
-
-void write_trace(std::ofstream &f, const std::string &path, System &sys,
-                 const std::vector<std::unique_ptr<EdgeRecorder>> &recs, uint64_t end) {
-    std::vector<const EdgeRecorder *> list;
-    for (const auto &r : recs)
-        list.push_back(r.get());
-    write_vcd(f, sys.mcus().front()->tcy_ps(), list, end);
-    if (!f.flush())
-        throw SimError("error writing " + path);
+    auto t = std::make_unique<Trace>();
+    t->path = o.vcd_path;
+    std::vector<const EdgeRecorder *> wires;
+    for (auto &m : sys.mcus())
+        for (const std::string &p : o.trace_pins) {
+            t->recorders.push_back(std::make_unique<EdgeRecorder>(m->pin(p), m->name() + "_" + p));
+            wires.push_back(t->recorders.back().get());
+        }
+    t->file.open(o.vcd_path, std::ios::binary);
+    if (!t->file)
+        throw SimError("cannot write " + o.vcd_path);
+    t->vcd = std::make_unique<VcdStream>(t->file, sys.mcus().front()->tcy_ps(), wires,
+                                         std::vector<const AnalogRecorder *>{});
+    return t;
 }
 
 // A paced run sleeps in short steps, so that a signal stops it within 50 ms
@@ -138,8 +155,7 @@ int run(const RunnerOptions &o) {
         McuConfig c{"mcu" + std::to_string(i), o.fosc_hz, o.spin_fast_forward};
         sys.add(c, FirmwareImage::load(o.firmware[i]));
     }
-    auto recorders = attach_recorders(sys, o);
-    std::unique_ptr<std::ofstream> vcd = open_trace(o.vcd_path);
+    std::unique_ptr<Trace> trace = open_trace(sys, o);
     std::unique_ptr<CanLink> can_link = attach_can(sys, o);
     PtyLink link = attach_pty(sys, o);
     uint64_t end = run_length(o);
@@ -147,11 +163,14 @@ int run(const RunnerOptions &o) {
     double tcy_s = static_cast<double>(sys.mcus().front()->tcy_ps()) * 1e-12;
     stop_on_signals();
     auto t0 = std::chrono::steady_clock::now();
-    // Window by window: bytes from the host enter at a boundary, and the
-    // paced run sleeps there until the wall clock catches up.
+    // Window by window: the trace is written up to a boundary, bytes from
+    // the host enter there, and the paced run sleeps there until the wall
+    // clock catches up.
     while (sys.now() < end && !g_stop_requested) {
         uint64_t next = std::min(end, sys.now() + System::kDefaultWindow);
         sys.run_until(next);
+        if (trace)
+            trace->advance(sys.now());
         if (link.pty)
             link.pty->exchange(*link.line);
         if (pace > 0)
@@ -160,8 +179,8 @@ int run(const RunnerOptions &o) {
     }
     uint64_t cycles = sys.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (vcd)
-        write_trace(*vcd, o.vcd_path, sys, recorders, cycles);
+    if (trace)
+        trace->finish(cycles);
     RunFigures fig{cycles, std::max(wall, 1e-9)};
     if (link.pty)
         fig.far_end = FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(),
