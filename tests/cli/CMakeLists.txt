@@ -46,6 +46,7 @@ cli_test(adc_tad_valid adc ${sim} ${fil}/fil_adc_poll.so valid)
 cli_test(spin_ff_identical_toggle spin-ff ${sim} ${fil}/fil_t0_toggle.so)
 cli_test(spin_ff_identical_poll spin-ff ${sim} ${fil}/fil_t0_poll.so)
 cli_test(two_runs_identical deterministic ${sim} ${fil}/fil_priorities.so)
+cli_test(trace_memory_bounded trace-memory ${sim} ${fil}/fil_t0_toggle.so)
 set_tests_properties(cli_spin_ff_identical_toggle cli_spin_ff_identical_poll cli_two_runs_identical
   PROPERTIES LABELS "cli;timing")
 

@@ -195,6 +195,38 @@ def bus_off_survives_reconnection(sim, tx, rx):
     print("ok:", can)
 
 
+def peak_rss_kb(cmd):
+    """The peak resident set of one run of cmd, in a process of its own
+    (RUSAGE_CHILDREN is the largest child waited for). It includes the
+    probe's interpreter, some 13 MB that the child had before its exec: a
+    floor common to every run measured so."""
+    probe = ("import resource, subprocess, sys\n"
+             "r = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL)\n"
+             "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    code, kb = run([sys.executable, "-c", probe, *cmd]).stdout.split()
+    if code != "0":
+        fail(f"{cmd}: exit {code}")
+    return int(kb)
+
+
+def trace_memory_bounded(sim, fw):
+    """Issue 15: a traced run's memory does not grow with its length. RC0
+    toggles every 256 Tcy, so 30 s at 10^7 Tcy/s trace 30e7 / 256 = 1.17 M
+    edges; kept to the end at 16 bytes each, and as much again to sort them,
+    they would take 37 MB. The 30 s run must peak within 8 MB of a 0.1 s run."""
+    with tempfile.TemporaryDirectory() as tmp:
+        vcd = os.path.join(tmp, "t.vcd")
+        short = peak_rss_kb([sim, fw, "--seconds", "0.1", "--vcd", vcd, "--trace", "RC0"])
+        long_ = peak_rss_kb([sim, fw, "--seconds", "30", "--vcd", vcd, "--trace", "RC0"])
+        with open(vcd, "rb") as f:
+            values = sum(1 for line in f if line[:1] in (b"0", b"1"))
+    if values - 1 < 30e7 // 256 - 1:
+        fail(f"only {values} values in the VCD: the run traced too little to prove anything")
+    if long_ - short > 8 * 1024:
+        fail(f"peak RSS {long_} KB for 30 s against {short} KB for 0.1 s")
+    print(f"ok: {values - 1} edges; peak RSS {long_} KB for 30 s, {short} KB for 0.1 s")
+
+
 def main():
     check, sim, *args = sys.argv[1:]
     if check == "error":
@@ -214,6 +246,8 @@ def main():
         summary_readable(sim, args[0])
     elif check == "bus-off":
         bus_off_survives_reconnection(sim, args[0], args[1])
+    elif check == "trace-memory":
+        trace_memory_bounded(sim, args[0])
     elif check == "pace-signal":
         slow_pace_stops_on_signal(sim, args[0])
     else:

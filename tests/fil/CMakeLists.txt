@@ -35,6 +35,13 @@ target_compile_definitions(test_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY
 add_dependencies(test_fil ${fil_firmware})
 fil_tests(test_fil test_timer0_fil.cpp test_interrupts_fil.cpp)
 
+# Tracing window by window: the streamed VCD and the recorders' bound.
+add_executable(test_trace_fil test_trace_fil.cpp)
+target_link_libraries(test_trace_fil PRIVATE pic18io GTest::gtest_main)
+target_compile_definitions(test_trace_fil PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_trace_fil fil_t0_toggle fil_t0_toggle_ps4)
+fil_tests(test_trace_fil test_trace_fil.cpp)
+
 # Timer1, Timer2, A/D and the analog multiplexer.
 fil_firmware(t1_16bit t1_16bit.c)
 fil_firmware(t1_toggle t1_toggle.c)
