@@ -1,4 +1,5 @@
-// Period and pulse-width statistics of a PWM pin from its recorded edges.
+// Period and pulse-width statistics of a PWM pin from its edges, kept as
+// running sums so that a run of any length needs no edge list.
 #pragma once
 
 #include "io/recorder.h"
@@ -21,7 +22,32 @@ struct PwmStats {
     Spread width;  // rising edge to the next falling edge
 };
 
-// A pin high from the start has a first pulse of unknown width: it is left out.
+// Count, min, max and sum of intervals added one at a time.
+class SpreadSum {
+public:
+    void add(uint64_t v);
+    Spread result() const;
+
+private:
+    Spread s_;
+    double sum_ = 0;
+};
+
+// Fed a pin's edges in time order as the run goes.  A pin high from the
+// start has a first pulse of unknown width: it is left out.
+class PwmMeter {
+public:
+    explicit PwmMeter(bool initial) : level_(initial) {}
+    void add(const pic18::Edge &e);
+    PwmStats stats() const { return {period_.result(), width_.result()}; }
+
+private:
+    SpreadSum period_, width_;
+    bool level_, seen_rise_ = false;
+    uint64_t rise_ = 0;
+};
+
+// The statistics of a whole edge list.
 PwmStats pwm_stats(bool initial, const std::vector<pic18::Edge> &edges);
 
 } // namespace scope

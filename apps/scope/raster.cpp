@@ -66,47 +66,95 @@ void check_columns(Window w, int columns) {
 
 } // namespace
 
-std::vector<LevelSpan> digital_columns(bool initial, const std::vector<pic18::Edge> &edges, Window w, int columns) {
+DigitalColumns::DigitalColumns(bool initial, Window w, int columns) : w_(w), columns_(columns), level_(initial) {
     check_columns(w, columns);
-    std::vector<LevelSpan> out(static_cast<std::size_t>(columns));
-    bool level = initial;
-    std::size_t e = 0;
-    for (int x = 0; x < columns; ++x) {
-        LevelSpan &s = out[static_cast<std::size_t>(x)];
-        // An edge at the column's first cycle sets the level it starts with.
-        for (uint64_t start = column_start(x, w, columns); e < edges.size() && edges[e].cycle <= start; ++e)
-            level = edges[e].level;
-        (level ? s.high : s.low) = true;
-        uint64_t next = column_start(x + 1, w, columns);
-        for (; e < edges.size() && edges[e].cycle < next; ++e) {
-            level = edges[e].level;
-            (level ? s.high : s.low) = true;
+    out_.resize(static_cast<std::size_t>(columns));
+}
+
+// An edge at a column's first cycle sets the level it starts with; one
+// inside it shows its level there.
+void DigitalColumns::add(const pic18::Edge &e) {
+    for (auto n = static_cast<std::size_t>(columns_); x_ < n; ++x_, started_ = false) {
+        if (!started_) {
+            if (e.cycle <= column_start(static_cast<int>(x_), w_, columns_)) {
+                level_ = e.level;
+                return;
+            }
+            mark();
+            started_ = true;
+        }
+        if (e.cycle < column_start(static_cast<int>(x_) + 1, w_, columns_)) {
+            level_ = e.level;
+            mark();
+            return;
         }
     }
-    return out;
+}
+
+std::vector<LevelSpan> DigitalColumns::columns() const {
+    DigitalColumns rest = *this;
+    for (auto n = static_cast<std::size_t>(columns_); rest.x_ < n; ++rest.x_, rest.started_ = false)
+        if (!rest.started_)
+            rest.mark();
+    return rest.out_;
+}
+
+AnalogColumns::AnalogColumns(double first, Window w, int columns) : w_(w), columns_(columns), held_(first) {
+    check_columns(w, columns);
+    out_.resize(static_cast<std::size_t>(columns));
+}
+
+void AnalogColumns::open() {
+    begun_ = true;
+    span_ = {held_, held_};
+}
+
+// The value held at the window's begin is the last sample at or before it.
+void AnalogColumns::add(const pic18::AnalogSample &s) {
+    if (!begun_) {
+        if (s.cycle <= w_.begin) {
+            held_ = s.volts;
+            return;
+        }
+        open();
+    }
+    auto n = static_cast<std::size_t>(columns_);
+    for (; x_ < n && s.cycle >= column_start(static_cast<int>(x_) + 1, w_, columns_); ++x_) {
+        out_[x_] = span_;
+        span_ = {held_, held_};
+    }
+    if (x_ == n)
+        return;
+    held_ = s.volts;
+    span_.min = std::min(span_.min, held_);
+    span_.max = std::max(span_.max, held_);
+}
+
+std::vector<ValueSpan> AnalogColumns::columns() const {
+    AnalogColumns rest = *this;
+    if (!rest.begun_)
+        rest.open();
+    for (auto n = static_cast<std::size_t>(columns_); rest.x_ < n; ++rest.x_) {
+        rest.out_[rest.x_] = rest.span_;
+        rest.span_ = {rest.held_, rest.held_};
+    }
+    return rest.out_;
+}
+
+std::vector<LevelSpan> digital_columns(bool initial, const std::vector<pic18::Edge> &edges, Window w, int columns) {
+    DigitalColumns c(initial, w, columns);
+    for (const pic18::Edge &e : edges)
+        c.add(e);
+    return c.columns();
 }
 
 std::vector<ValueSpan> analog_columns(const std::vector<pic18::AnalogSample> &samples, Window w, int columns) {
-    check_columns(w, columns);
     if (samples.empty())
         throw std::invalid_argument("raster: an analog trace needs at least its first sample");
-    std::vector<ValueSpan> out(static_cast<std::size_t>(columns));
-    double held = samples.front().volts;
-    std::size_t i = 0;
-    // The value held at the window's begin is the last sample at or before it.
-    for (; i < samples.size() && samples[i].cycle <= w.begin; ++i)
-        held = samples[i].volts;
-    for (int x = 0; x < columns; ++x) {
-        uint64_t next = column_start(x + 1, w, columns);
-        ValueSpan s{held, held};
-        for (; i < samples.size() && samples[i].cycle < next; ++i) {
-            held = samples[i].volts;
-            s.min = std::min(s.min, held);
-            s.max = std::max(s.max, held);
-        }
-        out[static_cast<std::size_t>(x)] = s;
-    }
-    return out;
+    AnalogColumns c(samples.front().volts, w, columns);
+    for (const pic18::AnalogSample &s : samples)
+        c.add(s);
+    return c.columns();
 }
 
 } // namespace scope
