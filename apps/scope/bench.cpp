@@ -34,6 +34,7 @@ Bench::Bench(const ScopeOptions &o)
         for (int i = 0; i < 3; ++i) {
             std::string pin = "RC" + std::to_string(i);
             pwm[static_cast<std::size_t>(i)] = &pin_recorder(u, pin, label(units(), u, pin));
+            meters_.emplace_back(pwm[static_cast<std::size_t>(i)]->initial());
         }
     }
     for (const std::string &s : o.signals) {
@@ -103,17 +104,46 @@ void Bench::command(uint64_t cycle) {
     }
 }
 
-// The first packets go one period in, once the slaves are on the bus.
-void Bench::run(uint64_t end) {
+// The changes before `cycle` to the meters, the picture and the VCD.
+void Bench::take_before(uint64_t cycle, pic18::VcdStream *vcd) {
+    for (std::size_t k = 0; k < meters_.size(); ++k)
+        for (const pic18::Edge &e : pwm_[k / 3][k % 3]->edges())
+            if (e.cycle >= taken_ && e.cycle < cycle)
+                meters_[k].add(e);
+    taken_ = std::max(taken_, cycle);
+    plot_->take_before(cycle);
+    if (vcd)
+        vcd->write_before(cycle);
+}
+
+void Bench::drop_before(uint64_t cycle) {
+    for (pic18::EdgeRecorder &r : pins_)
+        r.discard_before(cycle);
+    for (pic18::AnalogRecorder &r : nets_)
+        r.discard_before(cycle);
+}
+
+// The first packets go one period in, once the slaves are on the bus.  At
+// each period's end every MCU is there: what was recorded before it is
+// complete, handed on and dropped.
+void Bench::run(uint64_t end, Window w, pic18::VcdStream *vcd) {
+    plot_.emplace(traces_, w);
     uint64_t period = 20 * rig_->cycles_per_ms();
     while (rig_->now() < end) {
         uint64_t t = rig_->now();
         if (commanding_ && t > 0 && t % period == 0)
             command(t);
         rig_->run_until(std::min(end, (t / period + 1) * period));
+        for (pic18::AnalogRecorder &r : nets_)
+            r.sample_before(rig_->now());
+        take_before(rig_->now(), vcd);
+        drop_before(rig_->now());
     }
     for (pic18::AnalogRecorder &r : nets_)
         r.finish(end);
+    take_before(pic18::VcdStream::kNoEnd, nullptr);
+    if (vcd)
+        vcd->finish(end);
 }
 
 } // namespace scope

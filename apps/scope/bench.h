@@ -1,15 +1,20 @@
 // A board under the scope: the slave rig with its units, their recorders,
 // the bus's traffic and, on the commanding boards, the master stand-in's
-// schedule.
+// schedule.  The recordings go to the PWM statistics, the picture's columns
+// and the VCD at the end of each 20 ms period and are dropped there, so the
+// recorders hold one period's changes however long the run.
 #pragma once
 
 #include "scope/options.h"
 #include "scope/plot.h"
+#include "scope/pwm_stats.h"
 #include "boards/slave_rig.h"
+#include "io/vcd_stream.h"
 
 #include <array>
 #include <deque>
 #include <memory>
+#include <optional>
 
 namespace scope {
 
@@ -36,18 +41,25 @@ public:
     static Move move_for(int unit);
 
     // Runs to `end` in the master's 20 ms periods; the analog recorders are
-    // finished there.
-    void run(uint64_t end);
+    // finished there.  The picture shows the window `w`; `vcd`, if given, is
+    // a stream of digital() and analog() made before the run, finished here.
+    void run(uint64_t end, Window w, pic18::VcdStream *vcd = nullptr);
 
     pic18::SlaveRig &rig() { return *rig_; }
     int units() const { return rig_->units(); }
     const pic18::EdgeRecorder &pwm(int unit, int i) const {
         return *pwm_.at(static_cast<std::size_t>(unit)).at(static_cast<std::size_t>(i));
     }
+    // RC0..RC2 of the unit over the run so far.
+    PwmStats pwm_stats(int unit, int i) const {
+        return meters_.at(static_cast<std::size_t>(unit) * 3 + static_cast<std::size_t>(i)).stats();
+    }
     std::vector<const pic18::EdgeRecorder *> digital() const;
     std::vector<const pic18::AnalogRecorder *> analog() const;
     // The traced signals in the order asked for.
     const std::vector<PlotTrace> &traces() const { return traces_; }
+    // The picture's lanes, once run() has been called.
+    std::vector<PlotLane> lanes() const { return plot_.value().lanes(); }
     bool commanding() const { return commanding_; }
     const BusFigures &bus_figures() const { return bus_; }
 
@@ -55,6 +67,8 @@ private:
     const pic18::EdgeRecorder &pin_recorder(int unit, const std::string &name, const std::string &label);
     pic18::AnalogNet &analog_net(int unit, const std::string &name);
     void command(uint64_t cycle);
+    void take_before(uint64_t cycle, pic18::VcdStream *vcd);
+    void drop_before(uint64_t cycle);
 
     std::unique_ptr<pic18::SlaveRig> rig_;
     bool commanding_;
@@ -62,6 +76,9 @@ private:
     std::deque<pic18::AnalogRecorder> nets_;
     std::vector<std::array<const pic18::EdgeRecorder *, 3>> pwm_;
     std::vector<PlotTrace> traces_;
+    std::vector<PwmMeter> meters_; // unit by unit, RC0..RC2
+    std::optional<PlotColumns> plot_;
+    uint64_t taken_ = 0; // the meters have every edge before it
     BusFigures bus_;
 };
 

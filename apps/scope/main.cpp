@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 using namespace scope;
 
@@ -52,7 +53,7 @@ void print_table(const Bench &b, double us_per_cycle) {
     for (int u = 0; u < b.units(); ++u)
         for (int i = 0; i < 3; ++i) {
             std::string channel = unit_prefix(b, u, ".") + "servo" + std::to_string(i), pin = "RC" + std::to_string(i);
-            PwmStats s = pwm_stats(b.pwm(u, i).initial(), b.pwm(u, i).edges());
+            PwmStats s = b.pwm_stats(u, i);
             print_row(w, channel, pin.c_str(), "period", s.period, us_per_cycle);
             print_row(w, channel, pin.c_str(), "width", s.width, us_per_cycle);
         }
@@ -126,7 +127,7 @@ InShort pwm_in_short(const Bench &b) {
     r.period.min = r.width.min = UINT64_MAX;
     for (int u = 0; u < b.units(); ++u)
         for (int i = 0; i < 3; ++i) {
-            PwmStats s = pwm_stats(b.pwm(u, i).initial(), b.pwm(u, i).edges());
+            PwmStats s = b.pwm_stats(u, i);
             if (!s.period.count)
                 continue;
             ++r.channels;
@@ -189,13 +190,10 @@ uint64_t to_cycles(double seconds, uint64_t tcy_ps) {
     return static_cast<uint64_t>(std::round(seconds * 1e12 / static_cast<double>(tcy_ps)));
 }
 
-// The VCD and the PNG show the window [from, to] of the run.
+// The PNG shows the window [from, to] of the run (the VCD was written as it went).
 void write_outputs(Bench &b, const ScopeOptions &o, std::ofstream *vcd, std::ofstream *png, Window w) {
-    uint64_t tcy_ps = b.rig().mcu().tcy_ps();
-    if (vcd)
-        pic18::write_vcd(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
     if (png) {
-        Bytes bytes = encode_png(render_plot(b.traces(), w, tcy_ps, title(o, b)));
+        Bytes bytes = encode_png(render_plot(b.lanes(), w, b.rig().mcu().tcy_ps(), title(o, b)));
         png->write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     }
     for (std::ofstream *f : {vcd, png})
@@ -227,7 +225,10 @@ int run(const ScopeOptions &o) {
     uint64_t end = std::max<uint64_t>(1, to_cycles(o.seconds, tcy_ps));
     uint64_t begin = std::min(end - 1, to_cycles(o.from, tcy_ps));
     Window w{begin, std::clamp(to_cycles(o.to, tcy_ps), begin + 1, end)};
-    b.run(end);
+    std::optional<pic18::VcdStream> stream;
+    if (vcd)
+        stream.emplace(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
+    b.run(end, w, stream ? &*stream : nullptr);
     double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     print_header(o, b, end, w);
     print_table(b, static_cast<double>(tcy_ps) * 1e-6);

@@ -17,7 +17,7 @@ const std::vector<std::array<uint8_t, 3>> kPalette{
 constexpr int kLeft = 100, kRight = 16, kTitle = 20, kAxis = 30;
 constexpr int kDigitalLane = 28, kAnalogLane = 72;
 
-int lane_height(const PlotTrace &t) { return t.digital ? kDigitalLane : kAnalogLane; }
+int lane_height(const PlotLane &l) { return l.values.empty() ? kDigitalLane : kAnalogLane; }
 
 std::string format(const char *f, double v) {
     char buf[32];
@@ -25,9 +25,8 @@ std::string format(const char *f, double v) {
     return buf;
 }
 
-void draw_digital(Canvas &c, const pic18::EdgeRecorder &r, Window w, int top) {
+void draw_digital(Canvas &c, const std::vector<LevelSpan> &cols, int top) {
     int high = top + 5, low = top + kDigitalLane - 7;
-    std::vector<LevelSpan> cols = digital_columns(r.initial(), r.edges(), w, kPlotColumns);
     for (int x = 0; x < kPlotColumns; ++x) {
         const LevelSpan &s = cols[static_cast<std::size_t>(x)];
         c.vline(kLeft + x, s.high ? high : low, s.low ? low : high, kDigital);
@@ -35,8 +34,7 @@ void draw_digital(Canvas &c, const pic18::EdgeRecorder &r, Window w, int top) {
 }
 
 // Scaled to the trace's own range within the window, labelled with it.
-void draw_analog(Canvas &c, const pic18::AnalogRecorder &r, Window w, int top) {
-    std::vector<ValueSpan> cols = analog_columns(r.samples(), w, kPlotColumns);
+void draw_analog(Canvas &c, const std::vector<ValueSpan> &cols, int top) {
     double lo = cols.front().min, hi = cols.front().max;
     for (const ValueSpan &s : cols)
         lo = std::min(lo, s.min), hi = std::max(hi, s.max);
@@ -77,23 +75,57 @@ double tick_step(double seconds) {
                 return decade * m;
 }
 
-IndexedImage render_plot(const std::vector<PlotTrace> &traces, Window w, uint64_t tcy_ps, const std::string &title) {
-    int lanes = 0;
-    for (const PlotTrace &t : traces)
-        lanes += lane_height(t);
-    Canvas c(kLeft + kPlotColumns + kRight, kTitle + lanes + kAxis, kBackground);
+PlotColumns::PlotColumns(const std::vector<PlotTrace> &traces, Window w) {
+    for (const PlotTrace &t : traces) {
+        Lane &l = lanes_.emplace_back(Lane{&t, std::nullopt, std::nullopt});
+        if (t.digital)
+            l.digital.emplace(t.digital->initial(), w, kPlotColumns);
+        else
+            l.analog.emplace(t.analog->samples().front().volts, w, kPlotColumns);
+    }
+}
+
+void PlotColumns::take_before(uint64_t cycle) {
+    auto wanted = [&](uint64_t c) { return c >= taken_ && c < cycle; };
+    for (Lane &l : lanes_) {
+        if (l.digital) {
+            for (const pic18::Edge &e : l.trace->digital->edges())
+                if (wanted(e.cycle))
+                    l.digital->add(e);
+        } else {
+            for (const pic18::AnalogSample &s : l.trace->analog->samples())
+                if (wanted(s.cycle))
+                    l.analog->add(s);
+        }
+    }
+    taken_ = std::max(taken_, cycle);
+}
+
+std::vector<PlotLane> PlotColumns::lanes() const {
+    std::vector<PlotLane> out;
+    for (const Lane &l : lanes_)
+        out.push_back({l.trace->name, l.digital ? l.digital->columns() : std::vector<LevelSpan>{},
+                       l.analog ? l.analog->columns() : std::vector<ValueSpan>{}});
+    return out;
+}
+
+IndexedImage render_plot(const std::vector<PlotLane> &lanes, Window w, uint64_t tcy_ps, const std::string &title) {
+    int height = 0;
+    for (const PlotLane &l : lanes)
+        height += lane_height(l);
+    Canvas c(kLeft + kPlotColumns + kRight, kTitle + height + kAxis, kBackground);
     c.text(kLeft, 6, title, kInk);
-    int bottom = kTitle + lanes;
+    int bottom = kTitle + height;
     draw_axis(c, w, tcy_ps, kTitle, bottom);
     int top = kTitle;
-    for (const PlotTrace &t : traces) {
+    for (const PlotLane &l : lanes) {
         c.hline(kLeft, kLeft + kPlotColumns - 1, top, kRule);
-        c.text(6, top + lane_height(t) / 2 - 3, t.name, kInk);
-        if (t.digital)
-            draw_digital(c, *t.digital, w, top);
+        c.text(6, top + lane_height(l) / 2 - 3, l.name, kInk);
+        if (l.values.empty())
+            draw_digital(c, l.levels, top);
         else
-            draw_analog(c, *t.analog, w, top);
-        top += lane_height(t);
+            draw_analog(c, l.values, top);
+        top += lane_height(l);
     }
     return c.image(kPalette);
 }

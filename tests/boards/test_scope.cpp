@@ -9,9 +9,11 @@
 #include "scope/raster.h"
 #include "io/recorder.h"
 #include "io/vcd_stream.h"
+#include "slave_pins.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -185,7 +187,16 @@ TEST(Plot, LanesForEachTrace) {
     pic18::AnalogRecorder a(net, "servo0", 10);
     net.drive(600, 2.0, 100);
     a.finish(1000);
-    IndexedImage im = render_plot({{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}}, {0, 1000}, 100'000, "t");
+    std::vector<PlotTrace> traces{{"RC0", &rec, nullptr}, {"servo0", nullptr, &a}};
+    PlotColumns cols(traces, {0, 1000});
+    cols.take_before(1001);
+    std::vector<PlotLane> lanes = cols.lanes();
+    ASSERT_EQ(lanes.size(), 2u);
+    EXPECT_EQ(lanes[0].levels.size(), static_cast<std::size_t>(kPlotColumns));
+    EXPECT_TRUE(lanes[0].values.empty());
+    EXPECT_EQ(lanes[1].values.size(), static_cast<std::size_t>(kPlotColumns));
+    EXPECT_DOUBLE_EQ(lanes[1].values.back().max, 2.0);
+    IndexedImage im = render_plot(lanes, {0, 1000}, 100'000, "t");
     EXPECT_EQ(im.width, 100 + kPlotColumns + 16);
     EXPECT_EQ(im.height, 20 + 28 + 72 + 30);
     EXPECT_NO_THROW(encode_png(im));
@@ -321,15 +332,19 @@ TEST(Bench, SignalsAreTheBoardsNets) {
     o.signals = {"servo2", "FL", "AN0", "RC1"};
     Bench b(o);
     b.rig().set_foot_forces(0, {6, 0, 0, 0});
-    b.run(1'000'000);
+    b.run(1'000'000, {0, 1'000'000});
     ASSERT_EQ(b.traces().size(), 4u);
     const auto &servo2 = b.traces()[0].analog->samples();
     EXPECT_DOUBLE_EQ(servo2.back().volts, b.rig().servo(2).line_volts(1'000'000));
     EXPECT_GT(servo2.back().volts, 1.6); // on its way to +90 deg: 2.0 V
     EXPECT_DOUBLE_EQ(b.traces()[1].analog->samples().back().volts, 1.5);
-    EXPECT_DOUBLE_EQ(b.traces()[2].analog->samples().front().volts, 1.5); // Y0: servo 0 at 0 deg
+    EXPECT_DOUBLE_EQ(b.lanes()[2].values.front().min, 1.5); // Y0: servo 0 at 0 deg
     EXPECT_EQ(b.traces()[3].digital, &b.pwm(0, 1));
-    EXPECT_EQ(b.pwm(0, 1).edges().size(), 10u);
+    // 0.1 s of 20 ms periods, one pulse each: five widths, four periods.
+    EXPECT_EQ(b.pwm_stats(0, 1).width.count, 5u);
+    EXPECT_EQ(b.pwm_stats(0, 1).period.count, 4u);
+    EXPECT_GE(b.pwm_stats(0, 1).period.min, 200'000u); // 20 ms plus Timer1's reload latency (pwm3.c)
+    EXPECT_LT(b.pwm_stats(0, 1).period.min, 200'100u);
     EXPECT_FALSE(b.commanding());
 }
 
@@ -339,15 +354,72 @@ TEST(Bench, RobotSignalsAreTheirUnitsNets) {
     ScopeOptions o = parse_options({"--board", "robot", "--trace", "u5.RC1,u2.servo0"});
     o.firmware = FIRMWARE_DIR "/boards_pwm3.so";
     Bench b(o);
-    b.run(500'000);
+    b.run(500'000, {0, 500'000});
     ASSERT_EQ(b.units(), 8);
     EXPECT_EQ(b.traces()[0].digital, &b.pwm(5, 1));
     EXPECT_NE(&b.pwm(5, 1), &b.pwm(4, 1));
-    EXPECT_EQ(b.pwm(7, 2).edges().size(), 6u);
-    EXPECT_EQ(b.traces()[1].analog->samples().front().volts, 1.5);
+    // 50 ms: pulses at the starts of three 20 ms periods, two periods between.
+    EXPECT_EQ(b.pwm_stats(7, 2).width.count, 3u);
+    EXPECT_EQ(b.pwm_stats(7, 2).period.count, 2u);
+    EXPECT_EQ(b.lanes()[1].values.front().min, 1.5);
     EXPECT_TRUE(b.commanding());
     Move m = Bench::move_for(0);
     EXPECT_EQ(m.position_deg, (std::array<int, 3>{30, -45, 20}));
     EXPECT_EQ(m.ticks, 25);
     EXPECT_EQ(Bench::move_for(7).position_deg, (std::array<int, 3>{-26, -3, -22}));
+}
+
+// The bench hands its recordings on period by period and drops them; its
+// VCD, picture and table are those of recordings kept whole.  The window
+// starts and ends inside periods; servo1's line is a wave while it moves.
+TEST(Bench, StreamedOutputsAreThoseOfWholeRecordings) {
+    ScopeOptions o;
+    o.board = "slave-silent";
+    o.firmware = FIRMWARE_DIR "/boards_pwm3.so";
+    o.signals = {"RC1", "servo1", "AN0", "RB0"};
+    Bench b(o);
+    pic18::Mcu &m = b.rig().unit(0).mcu();
+    pic18::EdgeRecorder rc1(m.pin("RC1"), "RC1"), rb0(m.pin("RB0"), "RB0");
+    pic18::AnalogRecorder servo1(b.rig().unit(0).mux().channel(MUX_SERVO(1)), "servo1", Bench::kAnalogPeriod);
+    pic18::AnalogRecorder an0(m.an(PIN_MUX_ADC_CHANNEL), "AN0", Bench::kAnalogPeriod);
+    constexpr uint64_t kEnd = 3'000'000;
+    Window w{450'000, 2'650'000};
+    std::ostringstream streamed, whole;
+    pic18::VcdStream vcd(streamed, 100'000, b.digital(), b.analog(), w.begin, w.end);
+    b.run(kEnd, w, &vcd);
+    servo1.finish(kEnd);
+    an0.finish(kEnd);
+    pic18::write_vcd(whole, 100'000, {&rc1, &rb0}, {&servo1, &an0}, w.begin, w.end);
+    std::string file = whole.str();
+    EXPECT_EQ(streamed.str(), file);
+    EXPECT_GT(std::count(file.begin(), file.end(), '#'), 1000);
+    PwmStats s = b.pwm_stats(0, 1), k = pwm_stats(rc1.initial(), rc1.edges());
+    EXPECT_EQ(s.width.count, k.width.count);
+    EXPECT_EQ(s.period.max, k.period.max);
+    EXPECT_DOUBLE_EQ(s.width.mean, k.width.mean);
+    std::vector<PlotLane> lanes = b.lanes();
+    std::vector<LevelSpan> levels = digital_columns(rc1.initial(), rc1.edges(), w, kPlotColumns);
+    std::vector<ValueSpan> values = analog_columns(servo1.samples(), w, kPlotColumns);
+    for (int x = 0; x < kPlotColumns; ++x) {
+        auto i = static_cast<std::size_t>(x);
+        EXPECT_EQ(lanes[0].levels[i].low, levels[i].low) << x;
+        EXPECT_EQ(lanes[0].levels[i].high, levels[i].high) << x;
+        EXPECT_DOUBLE_EQ(lanes[1].values[i].min, values[i].min) << x;
+        EXPECT_DOUBLE_EQ(lanes[1].values[i].max, values[i].max) << x;
+    }
+}
+
+// 2 s of the board: the recorders keep at most one 20 ms period's changes,
+// one pulse (two edges) of a PWM pin and 200 000 / 100 grid samples of an
+// analog trace, plus the value held from before.
+TEST(Bench, RecordersHoldOnePeriod) {
+    ScopeOptions o;
+    o.board = "slave-silent";
+    o.firmware = FIRMWARE_DIR "/boards_pwm3.so";
+    o.signals = {"RC0", "servo0"};
+    Bench b(o);
+    b.run(20'000'000, {0, 20'000'000});
+    EXPECT_EQ(b.pwm_stats(0, 0).width.count, 100u); // 2 s / 20 ms
+    EXPECT_LE(b.pwm(0, 0).edges().size(), 2u);
+    EXPECT_LE(b.traces()[1].analog->samples().size(), 200'000u / Bench::kAnalogPeriod + 1);
 }
