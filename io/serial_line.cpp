@@ -41,7 +41,17 @@ uint64_t SerialLine::bit_edge(uint64_t start, double bit, unsigned k, double fra
     return start + static_cast<uint64_t>(std::llround((k + fraction) * bit));
 }
 
+SerialLineStats SerialLine::stats() const {
+    SerialLineStats s = stats_;
+    (mcu_started_ ? s.queued : s.unheard) += queue_.size();
+    return s;
+}
+
 void SerialLine::send(uint16_t word) {
+    if (queue_.size() >= kMaxQueued) {
+        ++stats_.dropped;
+        return;
+    }
     queue_.push_back(static_cast<uint16_t>(word & ((1u << config_.data_bits) - 1)));
     mcu_started_ = mcu_started_ || mcu_.usart().receiving();
     if (!tx_busy_ && mcu_started_)
@@ -57,6 +67,8 @@ void SerialLine::start_frame(uint64_t at) {
     tx_start_ = at;
     tx_bit_ = bit_cycles();
     tx_next_ = 1;
+    // The USART looks at a start bit only while receiving.
+    stats_.unheard += mcu_.usart().receiving() ? 0 : 1;
     rx_pin_.drive_external(at, false); // start bit
     mcu_.core().schedule(tx_edge_, bit_edge(at, tx_bit_, 1, 0));
 }

@@ -44,19 +44,32 @@ struct SerialLineConfig {
 
 struct SerialLineStats {
     uint64_t sent = 0, received = 0, framing_errors = 0;
+    uint64_t dropped = 0; // words to send that found the queue full: lost
+    // Words the MCU never read because its receiver was off: sent while
+    // SPEN or CREN was clear (or OERR had stopped it), or still waiting for
+    // the receiver's first enabling.
+    uint64_t unheard = 0;
+    uint64_t queued = 0; // words waiting behind the one on the line
 };
 
 class SerialLine {
 public:
+    // Words waiting to be sent, at most: a host's serial driver holds as
+    // much (docs/decisions.md, L7); more are dropped and counted.
+    static constexpr std::size_t kMaxQueued = 4096;
+
     // Throws std::invalid_argument for a baud the line cannot carry.
     SerialLine(Mcu &mcu, ByteEndpoint &sink, SerialLineConfig config = {});
 
     // Queue a word; its frame starts at the current cycle at the earliest,
     // right after the frames queued before it, and not before the MCU's
     // receiver has first been enabled (the far end waits for the board to
-    // start; later, it sends whether the MCU listens or not).
+    // start; later, it sends whether the MCU listens or not).  With
+    // kMaxQueued words waiting, the word is dropped.
     void send(uint16_t word);
-    const SerialLineStats &stats() const { return stats_; }
+    // As of now: the words waiting count as queued, or as unheard while the
+    // receiver has never been enabled.
+    SerialLineStats stats() const;
     // Tcy per bit the far end uses now.
     double bit_cycles() const;
 

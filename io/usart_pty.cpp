@@ -1,5 +1,6 @@
 #include "io/usart_pty.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -70,15 +71,19 @@ void UsartPty::flush() {
     pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(done));
 }
 
+// At most one queue's worth is read per boundary: a host writing faster
+// than that cannot hold the run inside one boundary, and what it wrote
+// beyond waits in the pty (its writes block once the pty is full).
 void UsartPty::exchange(SerialLine &line) {
     flush();
     uint8_t buf[256];
-    for (;;) {
-        ssize_t n = read(master_, buf, sizeof buf);
+    for (std::size_t taken = 0; taken < SerialLine::kMaxQueued;) {
+        ssize_t n = read(master_, buf, std::min(sizeof buf, SerialLine::kMaxQueued - taken));
         if (n <= 0)
             return;
         for (ssize_t i = 0; i < n; ++i)
             line.send(buf[i]);
+        taken += static_cast<std::size_t>(n);
     }
 }
 

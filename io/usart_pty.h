@@ -27,7 +27,9 @@ public:
     const std::string &slave_name() const { return slave_name_; }
     const std::string &link() const { return link_; }
 
-    // Write what the line decoded, then send what the host wrote meanwhile.
+    // Write what the line decoded, then send what the host wrote meanwhile
+    // (up to SerialLine::kMaxQueued bytes; the line drops what finds its
+    // queue full).
     void exchange(SerialLine &line);
     void received(const SerialWord &w) override;
     // Bytes the host did not take (its side full for kMaxPending bytes).

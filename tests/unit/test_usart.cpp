@@ -209,6 +209,35 @@ TEST(Usart, ThirdWordOverrunsAndStopsReceptionUntilCrenToggles) {
     EXPECT_EQ(m.bus().read(sfr::RCREG), 'e');
     EXPECT_EQ(m.usart().stats().received, 3u);
     EXPECT_EQ(m.usart().stats().overruns, 1u);
+    EXPECT_EQ(line.stats().unheard, 1u) << "'d', sent while OERR held the receiver";
+}
+
+// The far end's queue holds kMaxQueued words and drops the rest.  Before
+// the receiver's first enabling every waiting word counts as unheard; once
+// it is on (cycle 10), frames go back to back, 880 Tcy each (10 bits of
+// 88), and those whose start bit finds CREN clear are unheard: frames 0..2
+// start at 10, 890 and 1770 with CREN set; CREN is cleared at 1870, so the
+// 7 that start from 2650 to 7930 are not heard.
+TEST(SerialLine, BoundedQueueAndWordsTheMcuNeverRead) {
+    Mcu m(bare_config());
+    MemoryStream out;
+    SerialLine line(m, out);
+    for (std::size_t i = 0; i < SerialLine::kMaxQueued + 100; ++i)
+        line.send(0x55);
+    EXPECT_EQ(line.stats().dropped, 100u);
+    EXPECT_EQ(line.stats().unheard, SerialLine::kMaxQueued);
+    EXPECT_EQ(line.stats().queued, 0u);
+    setup(m, 21, kBrgh);
+    EXPECT_EQ(line.stats().unheard, 0u);
+    EXPECT_EQ(line.stats().queued, SerialLine::kMaxQueued - 1) << "one on the line";
+    write_at(m, 1870, sfr::RCSTA, kSpen);
+    m.run_until(10 + 10 * 880 - 1);
+    SerialLineStats s = line.stats();
+    EXPECT_EQ(s.unheard, 7u);
+    EXPECT_EQ(s.sent, 9u);
+    EXPECT_EQ(s.queued, SerialLine::kMaxQueued - 10);
+    EXPECT_EQ(s.dropped, 100u);
+    EXPECT_EQ(m.usart().stats().received, 2u) << "the third frame was cut by clearing CREN";
 }
 
 TEST(Usart, HalfBaudFarEndGivesFramingErrors) {
