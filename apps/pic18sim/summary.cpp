@@ -130,6 +130,9 @@ void text_far_end(std::ostream &out, const FarEndFigures &f) {
         << (f.baud > 0 ? fmt("%.0f Bd", f.baud) : std::string("at the firmware's rate")) << "): host sent "
         << f.line.sent << ", host received " << f.line.received << " (framing errors " << f.line.framing_errors
         << ", not taken by the host " << f.dropped << ")\n";
+    if (f.line.dropped || f.line.unheard)
+        out << "usart: " << f.line.dropped << " bytes from the host dropped (queue full), " << f.line.unheard
+            << " never read (receiver off)\n";
 }
 
 std::string json_usart(Mcu &m) {
@@ -146,7 +149,8 @@ std::string json_far_end(const std::optional<FarEndFigures> &f) {
            (f->baud > 0 ? fmt("%.0f", f->baud) : std::string("null")) + ",\"host_sent\":" +
            std::to_string(f->line.sent) + ",\"host_received\":" + std::to_string(f->line.received) +
            ",\"host_framing_errors\":" + std::to_string(f->line.framing_errors) +
-           ",\"dropped\":" + std::to_string(f->dropped) + "}";
+           ",\"host_dropped\":" + std::to_string(f->line.dropped) +
+           ",\"host_unread\":" + std::to_string(f->line.unheard) + ",\"dropped\":" + std::to_string(f->dropped) + "}";
 }
 
 } // namespace
