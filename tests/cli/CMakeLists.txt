@@ -65,7 +65,10 @@ cli_test(pty_both_durations error ${sim} 2 "at most one of --cycles N and --seco
 set(pty_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/usart_pty_check.py)
 add_test(NAME cli_usart_pty_echo_paced COMMAND ${pty_check} timed ${sim} ${fil}/fil_usart_echo.so)
 add_test(NAME cli_usart_pty_echo_sigint COMMAND ${pty_check} signal ${sim} ${fil}/fil_usart_echo.so)
-set_tests_properties(cli_usart_pty_echo_paced cli_usart_pty_echo_sigint PROPERTIES LABELS cli TIMEOUT 60)
+add_test(NAME cli_usart_pty_flood COMMAND ${pty_check} flood ${sim} ${fil}/fil_usart_echo.so)
+add_test(NAME cli_usart_pty_receiver_off COMMAND ${pty_check} receiver-off ${sim} ${fil}/fil_t0_toggle.so)
+set_tests_properties(cli_usart_pty_echo_paced cli_usart_pty_echo_sigint cli_usart_pty_flood cli_usart_pty_receiver_off
+  PROPERTIES LABELS cli TIMEOUT 60)
 
 # The CAN bus options (--can-bitrate, --can-fault, --can-log) and summary.
 cli_test(can_bus can ${sim} ${fil}/fil_can_tx_eight.so ${fil}/fil_can_rx.so)
