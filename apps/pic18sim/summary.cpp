@@ -97,6 +97,9 @@ void text_far_end(std::ostream &out, const FarEndFigures &f) {
     fmt::print(out, "USART pty {} ({}): host sent {}, host received {} (framing errors {}, not taken by the host {})\n",
                f.pty, f.baud > 0 ? fmt::format("{:.0f} Bd", f.baud) : "at the firmware's rate", f.line.sent,
                f.line.received, f.line.framing_errors, f.dropped);
+    if (f.line.dropped || f.line.unheard)
+        fmt::print(out, "usart: {} bytes from the host dropped (queue full), {} never read (receiver off)\n",
+                   f.line.dropped, f.line.unheard);
 }
 
 Json json_far_end(const std::optional<FarEndFigures> &f) {
@@ -107,6 +110,8 @@ Json json_far_end(const std::optional<FarEndFigures> &f) {
             {"host_sent", f->line.sent},
             {"host_received", f->line.received},
             {"host_framing_errors", f->line.framing_errors},
+            {"host_dropped", f->line.dropped},
+            {"host_unread", f->line.unheard},
             {"dropped", f->dropped}};
 }
 

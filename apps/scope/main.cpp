@@ -5,6 +5,7 @@
 #include "scope/output_file.h"
 #include "scope/plot.h"
 #include "scope/pwm_stats.h"
+#include "io/vcd_stream.h"
 #include "protocol.h"
 #include "pic18sim/summary.h"
 
@@ -53,7 +54,7 @@ void print_table(const Bench &b, double us_per_cycle) {
     for (int u = 0; u < b.units(); ++u)
         for (int i = 0; i < 3; ++i) {
             std::string channel = unit_prefix(b, u, ".") + "servo" + std::to_string(i), pin = "RC" + std::to_string(i);
-            PwmStats s = pwm_stats(b.pwm(u, i).initial(), b.pwm(u, i).edges());
+            PwmStats s = b.pwm_stats(u, i);
             print_row(w, channel, pin.c_str(), "period", s.period, us_per_cycle);
             print_row(w, channel, pin.c_str(), "width", s.width, us_per_cycle);
         }
@@ -127,7 +128,7 @@ InShort pwm_in_short(const Bench &b) {
     r.period.min = r.width.min = UINT64_MAX;
     for (int u = 0; u < b.units(); ++u)
         for (int i = 0; i < 3; ++i) {
-            PwmStats s = pwm_stats(b.pwm(u, i).initial(), b.pwm(u, i).edges());
+            PwmStats s = b.pwm_stats(u, i);
             if (!s.period.count)
                 continue;
             ++r.channels;
@@ -190,13 +191,10 @@ uint64_t to_cycles(double seconds, uint64_t tcy_ps) {
     return static_cast<uint64_t>(std::round(seconds * 1e12 / static_cast<double>(tcy_ps)));
 }
 
-// The VCD and the PNG show the window [from, to] of the run.
+// The PNG shows the window [from, to] of the run (the VCD was written as it went).
 void write_outputs(Bench &b, const ScopeOptions &o, std::ofstream *vcd, OutputFile *png, Window w) {
-    uint64_t tcy_ps = b.rig().mcu().tcy_ps();
-    if (vcd)
-        pic18::write_vcd(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
     if (png)
-        png->write_and_close(encode_png(render_plot(b.traces(), w, tcy_ps, title(o, b))));
+        png->write_and_close(encode_png(render_plot(b.lanes(), w, b.rig().mcu().tcy_ps(), title(o, b))));
     if (vcd && !vcd->flush())
         throw pic18::SimError("writing an output file failed");
 }
@@ -237,9 +235,12 @@ int run(const ScopeOptions &o) {
     Bench b(o);
     uint64_t tcy_ps = b.rig().mcu().tcy_ps();
     uint64_t end = std::max<uint64_t>(1, to_cycles(o.seconds, tcy_ps));
-    end = std::max<uint64_t>(1, b.run(end));
     uint64_t begin = std::min(end - 1, to_cycles(o.from, tcy_ps));
     Window w{begin, std::clamp(to_cycles(o.to, tcy_ps), begin + 1, end)};
+    std::optional<pic18::VcdStream> stream;
+    if (vcd)
+        stream.emplace(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
+    end = std::max<uint64_t>(1, b.run(end, w, stream ? &*stream : nullptr));
     double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     print_header(o, b, end, w);
     print_table(b, static_cast<double>(tcy_ps) * 1e-6);

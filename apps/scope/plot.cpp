@@ -14,7 +14,7 @@ constexpr int kRight = 16, kAxis = 30;
 
 using Context = cairo_t;
 
-int lane_height(const PlotTrace &t) { return t.digital ? kDigitalLane : kAnalogLane; }
+int lane_height(const PlotLane &l) { return l.values.empty() ? kDigitalLane : kAnalogLane; }
 
 void colour(Context *cr, Rgb c) { cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0); }
 
@@ -57,9 +57,8 @@ void vline(Context *cr, int x, int y0, int y1) {
 // Each column two pixels thick at the levels it shows, and across between
 // them where it shows both, so a pulse shorter than a column still shows;
 // an edge on a column's first cycle puts the riser in that column.
-void draw_digital(Context *cr, const pic18::EdgeRecorder &r, Window w, int top) {
+void draw_digital(Context *cr, const std::vector<LevelSpan> &cols, int top) {
     int high = top + 5, low = top + kDigitalLane - 7;
-    std::vector<LevelSpan> cols = digital_columns(r.initial(), r.edges(), w, kPlotColumns);
     colour(cr, kDigitalInk);
     for (std::size_t x = 0; x < cols.size(); ++x) {
         LevelSpan s = cols[x];
@@ -72,8 +71,7 @@ void draw_digital(Context *cr, const pic18::EdgeRecorder &r, Window w, int top) 
 // Scaled to the trace's own range within the window and labelled with it;
 // the line runs through each column's minimum and maximum, so a current
 // bump shows at any zoom.
-void draw_analog(Context *cr, const pic18::AnalogRecorder &r, Window w, int top) {
-    std::vector<ValueSpan> cols = analog_columns(r.samples(), w, kPlotColumns);
+void draw_analog(Context *cr, const std::vector<ValueSpan> &cols, int top) {
     double lo = cols.front().min, hi = cols.front().max;
     for (const ValueSpan &s : cols)
         lo = std::min(lo, s.min), hi = std::max(hi, s.max);
@@ -120,16 +118,16 @@ void draw_axis(Context *cr, Window w, uint64_t tcy_ps, int top, int bottom) {
     text(cr, kPlotLeft + kPlotColumns, bottom + 27, ms ? "ms" : "us", Align::Right);
 }
 
-void draw_lane(Context *cr, const PlotTrace &t, Window w, int top) {
+void draw_lane(Context *cr, const PlotLane &l, int top) {
     colour(cr, kRule);
     hline(cr, kPlotLeft, kPlotLeft + kPlotColumns - 1, top);
     colour(cr, kInk);
     font(cr, 11);
-    text(cr, 6, top + lane_height(t) / 2 + 4, t.name, Align::Left);
-    if (t.digital)
-        draw_digital(cr, *t.digital, w, top);
+    text(cr, 6, top + lane_height(l) / 2 + 4, l.name, Align::Left);
+    if (l.values.empty())
+        draw_digital(cr, l.levels, top);
     else
-        draw_analog(cr, *t.analog, w, top);
+        draw_analog(cr, l.values, top);
 }
 
 } // namespace
@@ -142,23 +140,57 @@ double tick_step(double seconds) {
                 return decade * m;
 }
 
-Picture render_plot(const std::vector<PlotTrace> &traces, Window w, uint64_t tcy_ps, const std::string &title) {
-    int lanes = 0;
-    for (const PlotTrace &t : traces)
-        lanes += lane_height(t);
-    Picture picture(kPlotLeft + kPlotColumns + kRight, kPlotTop + lanes + kAxis);
+PlotColumns::PlotColumns(const std::vector<PlotTrace> &traces, Window w) {
+    for (const PlotTrace &t : traces) {
+        Lane &l = lanes_.emplace_back(Lane{&t, std::nullopt, std::nullopt});
+        if (t.digital)
+            l.digital.emplace(t.digital->initial(), w, kPlotColumns);
+        else
+            l.analog.emplace(t.analog->samples().front().volts, w, kPlotColumns);
+    }
+}
+
+void PlotColumns::take_before(uint64_t cycle) {
+    auto wanted = [&](uint64_t c) { return c >= taken_ && c < cycle; };
+    for (Lane &l : lanes_) {
+        if (l.digital) {
+            for (const pic18::Edge &e : l.trace->digital->edges())
+                if (wanted(e.cycle))
+                    l.digital->add(e);
+        } else {
+            for (const pic18::AnalogSample &s : l.trace->analog->samples())
+                if (wanted(s.cycle))
+                    l.analog->add(s);
+        }
+    }
+    taken_ = std::max(taken_, cycle);
+}
+
+std::vector<PlotLane> PlotColumns::lanes() const {
+    std::vector<PlotLane> out;
+    for (const Lane &l : lanes_)
+        out.push_back({l.trace->name, l.digital ? l.digital->columns() : std::vector<LevelSpan>{},
+                       l.analog ? l.analog->columns() : std::vector<ValueSpan>{}});
+    return out;
+}
+
+Picture render_plot(const std::vector<PlotLane> &lanes, Window w, uint64_t tcy_ps, const std::string &title) {
+    int height = 0;
+    for (const PlotLane &l : lanes)
+        height += lane_height(l);
+    Picture picture(kPlotLeft + kPlotColumns + kRight, kPlotTop + height + kAxis);
     auto cr = picture.draw();
     colour(cr.get(), kBackground);
     cairo_paint(cr.get());
     colour(cr.get(), kInk);
     font(cr.get(), 12);
     text(cr.get(), kPlotLeft, 15, title, Align::Left);
-    int bottom = kPlotTop + lanes;
+    int bottom = kPlotTop + height;
     draw_axis(cr.get(), w, tcy_ps, kPlotTop, bottom);
     int top = kPlotTop;
-    for (const PlotTrace &t : traces) {
-        draw_lane(cr.get(), t, w, top);
-        top += lane_height(t);
+    for (const PlotLane &l : lanes) {
+        draw_lane(cr.get(), l, top);
+        top += lane_height(l);
     }
     return picture;
 }
