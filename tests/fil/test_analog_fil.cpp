@@ -130,7 +130,11 @@ TEST(AdcFirmware, GoToAdifIsTwelveTad) {
 
 // A conversion started a few cycles after the firmware switched the
 // multiplexer reads the RC formula's value; one started after the settling
-// time reads the input.
+// time reads the input.  tau = CHOLD (RIC + RSS + RS + RON) = 120 pF x (1 +
+// 7 + 1 + 0.1) kOhm = 1.092 us = 10.92 Tcy (datasheet CHOLD, RIC, RSS at 5 V;
+// the 74HC4051's RON); the charging time is the traced one, GO minus the
+// switch closing.  Settling to 1/2 LSb from 3.8 V below: ln(2048 x 3.8 / 5) =
+// 7.35 tau = 80.3 Tcy.
 TEST(AdcFirmware, MuxSwitchThenEarlyAndSettledConversions) {
     Mcu m(config(), firmware("adc_mux"));
     AnalogMux mux(m.core(), m.tcy_ps(), m.pin("RB0"), m.pin("RB1"), m.pin("RB2"), m.an(0));
@@ -147,15 +151,15 @@ TEST(AdcFirmware, MuxSwitchThenEarlyAndSettledConversions) {
         const TracedAccess &lo = first(log, sfr::ADRESL, false, 0, i), &hi = first(log, sfr::ADRESH, false, 0, i);
         return static_cast<double>(hi.access.value << 8 | lo.access.value);
     };
-    double tau = Adc::kCHold * (Adc::kRic + Adc::kRss + rs + mux.on_ohms());
+    const double tau = 10.92; // Tcy
     ASSERT_GT(gos[0], select + mux.t_on_cycles()) << "the firmware converts after the switch closed";
-    double charged = static_cast<double>(gos[0] - select - mux.t_on_cycles()) * 100e-9;
+    double charged = static_cast<double>(gos[0] - select - mux.t_on_cycles());
     double early = v1 + (v0 - v1) * std::exp(-charged / tau);
-    EXPECT_NEAR(code(0), std::floor(early / 5 * 1024), 1.0) << "GO " << gos[0] - select << " Tcy after the switch";
+    EXPECT_EQ(code(0), std::floor(early / 5 * 1024)) << "GO " << gos[0] - select << " Tcy after the switch";
     EXPECT_LT(code(0), 800) << "not settled";
     uint64_t reconnect = gos[0] + m.adc().conversion_cycles();
-    ASSERT_GT(static_cast<double>(gos[1] - reconnect) * 100e-9, 7.35 * tau) << "the firmware waits long enough";
-    EXPECT_EQ(code(1), std::floor(v1 / 5 * 1024));
+    ASSERT_GT(gos[1] - reconnect, 81u) << "the firmware waits long enough";
+    EXPECT_EQ(code(1), 819) << "4.0015 V: 819.5 LSb";
 }
 
 // ADCON0, ADRES and PIR1 are stable, TMR1L/TMR1H/TMR2 are not (decision

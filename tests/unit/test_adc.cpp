@@ -38,12 +38,6 @@ uint16_t convert_at(Mcu &m, uint64_t go, uint8_t channel = 0) {
     return result(m);
 }
 
-// A hold capacitor at v0 charging towards vin through rs for t cycles.
-double rc(double v0, double vin, double rs, double t_cycles, double tcy_s) {
-    double tau = Adc::kCHold * (Adc::kRic + Adc::kRss + rs);
-    return vin + (v0 - vin) * std::exp(-t_cycles * tcy_s / tau);
-}
-
 uint16_t code(double v) { return static_cast<uint16_t>(std::floor(v / 5.0 * 1024)); }
 
 } // namespace
@@ -173,28 +167,34 @@ TEST(Adc, ReferencesFromAn3AndAn2) {
     EXPECT_EQ(convert_at(m, 4000), 512);
 }
 
-// GO right after the input changed digitises the partial charge of CHOLD:
-// V = Vin + (Vprev - Vin) e^(-t/tau), tau = CHOLD (RIC + RSS + RS).
+// GO right after tracking began digitises the partial charge of CHOLD:
+// V = Vin (1 - e^(-t/tau)) from 0 V, tau = CHOLD (RIC + RSS + RS).  With the
+// datasheet's example source (RS = 2.5 kOhm; CHOLD 120 pF, RIC 1 kOhm, RSS
+// 7 kOhm at VDD 5 V): tau = 120 pF x 10.5 kOhm = 1.26 us = 12.6 Tcy at 40 MHz,
+// and its TC = -tau ln(1/2048) = 7.6246 x 1.26 us = 9.61 us.  Vin = VDD = 5 V,
+// code = floor(1024 (1 - e^(-t/12.6))):
+//   t =  5: e^-0.39683 = 0.67245, 1024 x 0.32755 = 335.41 -> 335
+//   t = 10: e^-0.79365 = 0.45219, 1024 x 0.54781 = 560.96 -> 560
+//   t = 15: e^-1.19048 = 0.30408, 1024 x 0.69592 = 712.63 -> 712
+//   t = 25: e^-1.98413 = 0.13750, 1024 x 0.86250 = 883.20 -> 883
+// A 4 % change of CHOLD or RSS moves these by 3 to 15 codes, one of RIC (tau
+// 0.38 %) by about 1.3 codes, which takes each out of its code.
 TEST(Adc, EarlyGoReadsThePartialCharge) {
-    const double rs = 2500;
-    for (uint64_t t : {2u, 5u, 10u, 20u, 40u}) {
+    const std::pair<uint64_t, uint16_t> cases[] = {{5, 335}, {10, 560}, {15, 712}, {25, 883}};
+    for (auto [t, expected] : cases) {
         Mcu m(bare_config());
         m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
-        m.an(0).drive(0, 0.5, rs);
-        m.an(1).drive(0, 4.5, rs);
-        write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon); // settles on AN0
-        write_at(m, 5000, sfr::ADCON0, kFosc64 | 1 << 3 | kAdon); // to AN1
-        uint16_t got = convert_at(m, 5000 + t, 1);
-        double v0 = rc(0.0, 0.5, rs, 4990, 100e-9);
-        double expected = std::floor(rc(v0, 4.5, rs, static_cast<double>(t), 100e-9) / 5.0 * 1024);
-        EXPECT_NEAR(got, expected, 1.0) << t << " Tcy after the switch";
-        EXPECT_LT(got, code(4.5) - 5) << "not settled yet";
+        m.an(1).drive(0, 5.0, 2500);
+        write_at(m, 1000, sfr::ADCON0, kFosc64 | 1 << 3 | kAdon); // CHOLD at 0 V since power-on
+        EXPECT_EQ(convert_at(m, 1000 + t, 1), expected) << t << " Tcy after tracking began";
     }
+    // The datasheet's TACQ for that source at 50 C: 2 us (TAMP) + 9.61 us
+    // (TC) + 25 C x 0.05 us/C (TCOFF) = 12.86 us, 129 Tcy: settled.
     Mcu m(bare_config());
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
-    m.an(1).drive(0, 4.5, rs);
+    m.an(1).drive(0, 4.5, 2500);
     write_at(m, 10, sfr::ADCON0, kFosc64 | 1 << 3 | kAdon);
-    EXPECT_EQ(convert_at(m, 10 + 129), code(4.5)) << "TACQ 12.86 us = 129 Tcy";
+    EXPECT_EQ(convert_at(m, 10 + 129, 1), code(4.5)) << "TACQ 12.86 us = 129 Tcy";
 }
 
 TEST(Adc, HoldCapacitorKeepsItsChargeWhileTheConverterIsOff) {
@@ -215,7 +215,10 @@ TEST(Adc, HoldCapacitorKeepsItsChargeWhileTheConverterIsOff) {
 }
 
 // A function-of-time input: after settling the capacitor lags a ramp by
-// tau, so it reads the ramp's value tau earlier.
+// tau, so it reads the ramp's value tau earlier.  RS = 10 kOhm: tau = 120 pF
+// x (1 + 7 + 10) kOhm = 2.16 us = 21.6 Tcy.  The ramp is followed exactly,
+// so the hold voltage is asserted to 1 uV (0.01 Tcy of lag); a 4 % change of
+// RIC moves it by 4.8 uV, one of CHOLD by 86 uV.
 TEST(Adc, ContinuousInputIsFollowedWithTheRcLag) {
     Mcu m(bare_config());
     const double rs = 10000;
@@ -224,14 +227,15 @@ TEST(Adc, ContinuousInputIsFollowedWithTheRcLag) {
     m.an(0).drive(0, [=](uint64_t c) { return slope * static_cast<double>(c); }, rs);
     write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
     m.run_until(30000);
-    double tau_cycles = Adc::kCHold * (Adc::kRic + Adc::kRss + rs) / 100e-9;
-    EXPECT_NEAR(m.adc().hold_voltage(), slope * (30000 - tau_cycles), slope * 1.0);
-    EXPECT_NEAR(convert_at(m, 40000), std::floor(slope * (40000 - tau_cycles) / 5 * 1024), 1.0);
+    EXPECT_NEAR(m.adc().hold_voltage(), 1e-4 * (30000 - 21.6), 1e-6); // 2.99784 V
+    // 1e-4 x (40000 - 21.6) = 3.99784 V: 818.76 LSb.
+    EXPECT_EQ(convert_at(m, 40000), 818);
 }
 
 // A curved input (a sine of 20 us period, 17 RC time constants) against a
 // fine integration of the RC: the pieces halve until straight, so the only
-// error left is the wave's sampling at whole cycles (0.2 mV here).
+// error left is the wave's sampling at whole cycles (0.2 mV here).  The
+// reference integrates tau = 120 pF x (1 + 7 + 2) kOhm = 1.2 us = 12 Tcy.
 TEST(Adc, CurvedInputIsFollowedLikeAFineIntegration) {
     Mcu m(bare_config());
     const double rs = 2000;
@@ -242,7 +246,7 @@ TEST(Adc, CurvedInputIsFollowedLikeAFineIntegration) {
     write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
     const uint64_t end = 1037;
     m.run_until(end);
-    double tau = Adc::kCHold * (Adc::kRic + Adc::kRss + rs) / 100e-9;
+    const double tau = 12.0; // Tcy
     double v = 0, dt = 1e-3;
     for (double c = 10; c < static_cast<double>(end); c += dt)
         v += (wave(c + dt / 2) - v) * dt / tau;

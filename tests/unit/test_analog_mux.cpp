@@ -37,8 +37,6 @@ struct Board {
     }
 };
 
-double tau_s(double rs, double ron) { return Adc::kCHold * (Adc::kRic + Adc::kRss + rs + ron); }
-
 } // namespace
 
 TEST(AnalogMux, SwitchingDelaysRoundUpToWholeTcy) {
@@ -95,26 +93,34 @@ TEST(AnalogMux, SelectChangedBackBeforeTheSwitchOpensKeepsTheChannel) {
 
 // Right after the switch the hold capacitor has charged for only
 // (GO - close) Tcy and reads the RC formula; after the settling time it
-// reads the input.
+// reads the input.  tau = CHOLD (RIC + RSS + RS + RON) = 120 pF x (1 + 7 + 1
+// + 0.1) kOhm = 1.092 us = 10.92 Tcy; from 0.2 V towards 4.0015 V, code =
+// floor(1024/5 (4.0015 - 3.8015 e^(-t/10.92))) for t Tcy of charging (the
+// slow part closes 3 Tcy after the select write):
+//   t =  0: 0.2 V, 40.96 -> 40
+//   t =  1: e^-0.09158 = 0.91249: 0.53266 V, 109.09 -> 109
+//   t =  3: e^-0.27473 = 0.75978: 1.11319 V, 227.98 -> 227
+//   t =  7: e^-0.64103 = 0.52675: 1.99905 V, 409.41 -> 409
+//   t = 17: e^-1.55678 = 0.21081: 3.20009 V, 655.38 -> 655
+// A 4 % change of RIC (tau 0.44 %) moves the last two by more than a code.
 TEST(AnalogMux, ConversionRightAfterSwitchingReadsThePartialCharge) {
     const double rs = 1000, v0 = 0.2, v1 = 4.0015; // v1: 819.5 LSb, mid-code
-    for (uint64_t wait : {3u, 4u, 6u, 10u, 20u}) {
+    const std::pair<uint64_t, uint16_t> cases[] = {{3, 40}, {4, 109}, {6, 227}, {10, 409}, {20, 655}};
+    for (auto [wait, expected] : cases) {
         Board bd(kSlow);
         bd.mux.channel(0).drive(0, v0, rs);
         bd.mux.channel(1).drive(0, v1, rs);
         write_at(bd.m, 10, sfr::ADCON0, kAdcon0); // tracks Y0 until the switch
         bd.select(5000, 0x01);
-        uint16_t got = bd.convert_at(5000 + wait);
-        double charged = static_cast<double>(wait - bd.mux.t_on_cycles()) * 100e-9;
-        double v = v1 + (v0 - v1) * std::exp(-charged / tau_s(rs, bd.mux.on_ohms()));
-        EXPECT_NEAR(got, std::floor(v / 5 * 1024), 1.0) << "GO " << wait << " Tcy after the select write";
+        EXPECT_EQ(bd.convert_at(5000 + wait), expected) << "GO " << wait << " Tcy after the select write";
     }
     Board bd;
     bd.mux.channel(0).drive(0, v0, rs);
     bd.mux.channel(1).drive(0, v1, rs);
     write_at(bd.m, 10, sfr::ADCON0, kAdcon0);
     bd.select(5000, 0x01);
-    // Settled to well under 1/2 LSb: ln(2048 * 3.8 / 5) tau = 7.35 tau = 8.1 us; the half LSb left cannot cross a code edge from mid-code.
-    uint64_t settle = static_cast<uint64_t>(std::ceil(std::log(2048 * 3.8 / 5) * tau_s(rs, 100) / 100e-9));
-    EXPECT_EQ(bd.convert_at(5000 + bd.mux.t_on_cycles() + settle), std::floor(v1 / 5 * 1024));
+    // Settled to well under 1/2 LSb after ln(2048 x 3.8 / 5) tau = 7.35 x
+    // 1.092 us = 8.03 us, 81 Tcy (the default part closes in 1 Tcy); the half
+    // LSb left cannot cross a code edge from mid-code: 819.
+    EXPECT_EQ(bd.convert_at(5000 + 1 + 81), 819);
 }
