@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+
 using namespace pic18;
 using namespace pic18::test;
 namespace b = pic18::bits;
@@ -285,4 +288,169 @@ TEST(Usart, ClearingTxenAbortsTheFrame) {
     EXPECT_TRUE(trmt(m));
     EXPECT_TRUE(m.pin("RC6").level()) << "the line returns to idle";
     EXPECT_EQ(edge_times(tx), (std::vector<uint64_t>{101, 300}));
+}
+
+namespace {
+
+// RC7 as a far end drives it, Tcy by Tcy: idle high, frames and pulses laid
+// over it, a later span winning over an earlier one.
+struct RxWave {
+    struct Span {
+        uint64_t from, to; // [from, to)
+        bool level;
+    };
+    uint64_t bit;
+    std::vector<Span> spans;
+
+    // Start bit from `start`, 8 data bits LSB first, the stop bit.
+    void frame(uint64_t start, uint8_t data) {
+        for (unsigned k = 0; k < 10; ++k)
+            spans.push_back({start + k * bit, start + (k + 1) * bit, k == 9 || (k > 0 && (data >> (k - 1) & 1))});
+    }
+    void pulse(uint64_t from, uint64_t to, bool level) { spans.push_back({from, to, level}); }
+    bool level(uint64_t cycle) const {
+        bool l = true;
+        for (const Span &s : spans)
+            if (s.from <= cycle && cycle < s.to)
+                l = s.level;
+        return l;
+    }
+    // Drives each change at its cycle, then runs to `until`.
+    void play(Mcu &m, uint64_t until) const {
+        std::vector<uint64_t> at;
+        for (const Span &s : spans)
+            at.insert(at.end(), {s.from, s.to});
+        std::sort(at.begin(), at.end());
+        bool now = m.pin("RC7").level();
+        for (uint64_t c : at)
+            if (c > m.now() && level(c) != now) {
+                m.run_until(c);
+                now = level(c);
+                m.pin("RC7").drive_external(c, now);
+            }
+        m.run_until(until);
+    }
+};
+
+// RC7 idle high from cycle 1, then the receiver on at 10: 16 Tcy per bit
+// with SPBRG=9, BRGH=0 (16 x 10 Tcy) or SPBRG=39, BRGH=1 (4 x 40 Tcy); one
+// sixteenth of a bit is 10 Tcy either way.
+constexpr uint64_t kRxBit = 160, kSixteenth = 10;
+
+void receiver(Mcu &m, bool brgh) {
+    m.run_until(1);
+    m.pin("RC7").drive_external(1, true);
+    setup(m, brgh ? 39 : 9, brgh ? kBrgh : 0);
+}
+
+std::vector<uint8_t> drain(Mcu &m) {
+    std::vector<uint8_t> out;
+    while (rcif(m))
+        out.push_back(m.bus().read(sfr::RCREG));
+    return out;
+}
+
+} // namespace
+
+// The datasheet's majority detect: each bit is sampled three times, at the
+// 7th, 8th and 9th sixteenth of the bit (here 70, 80 and 90 Tcy into it),
+// and the value is the one at least two of them saw.  A sample at cycle c
+// reads the line as it was just before c, so a pulse [c - 5, c + 5) covers
+// the one sample at c.  For every data bit and every set of its samples
+// pulsed to the other level: one sample changes nothing, two or three
+// change the bit.
+TEST(Usart, EachBitIsTheMajorityOfItsThreeMiddleSamples) {
+    for (bool brgh : {false, true}) {
+        Mcu m(bare_config());
+        receiver(m, brgh);
+        uint64_t start = 200;
+        for (uint8_t base : {0x00, 0xFF})
+            for (unsigned k = 0; k < 8; ++k)
+                for (unsigned set = 1; set < 8; ++set, start += 12 * kRxBit) {
+                    RxWave w{kRxBit, {}};
+                    w.frame(start, base);
+                    uint64_t bit_start = start + (k + 1) * kRxBit;
+                    for (unsigned s = 0; s < 3; ++s)
+                        if (set >> s & 1) {
+                            uint64_t c = bit_start + (7 + s) * kSixteenth;
+                            w.pulse(c - 5, c + 5, base == 0x00);
+                        }
+                    w.play(m, start + 11 * kRxBit);
+                    bool flips = std::popcount(set) >= 2;
+                    uint8_t expected = static_cast<uint8_t>(flips ? base ^ (1u << k) : base);
+                    EXPECT_FALSE(m.bus().bit(sfr::RCSTA, b::RCSTA::FERR));
+                    EXPECT_EQ(drain(m), std::vector<uint8_t>{expected})
+                        << "BRGH " << brgh << ", data 0x" << std::hex << int(base) << ", bit " << k
+                        << ", samples pulsed " << set;
+                }
+        EXPECT_EQ(m.usart().stats().received, 2u * 8 * 7);
+    }
+}
+
+// The stop bit is voted the same way: one low sample is no framing error,
+// two are.  Pulses outside the three samples (sixteenths 0..6 and 10..15 of
+// the bit, all of them) are not seen at all.
+TEST(Usart, StopBitIsVotedAndOnlyTheMiddleSamplesCount) {
+    struct Case {
+        unsigned set; // stop-bit samples pulsed low
+        bool ferr;
+    };
+    Mcu m(bare_config());
+    receiver(m, false);
+    uint64_t start = 200;
+    for (Case c : {Case{0b001, false}, Case{0b010, false}, Case{0b100, false}, Case{0b011, true},
+                   Case{0b101, true}, Case{0b110, true}, Case{0b111, true}}) {
+        RxWave w{kRxBit, {}};
+        w.frame(start, 0x5A);
+        uint64_t stop = start + 9 * kRxBit;
+        for (unsigned s = 0; s < 3; ++s)
+            if (c.set >> s & 1)
+                w.pulse(stop + (7 + s) * kSixteenth - 5, stop + (7 + s) * kSixteenth + 5, false);
+        w.play(m, start + 11 * kRxBit);
+        ASSERT_TRUE(rcif(m)) << "stop samples pulsed " << c.set;
+        EXPECT_EQ(m.bus().bit(sfr::RCSTA, b::RCSTA::FERR), c.ferr) << "stop samples pulsed " << c.set;
+        EXPECT_EQ(drain(m), std::vector<uint8_t>{0x5A});
+        start += 12 * kRxBit;
+    }
+    // 0x5A with every data bit inverted but from 60 to 90 Tcy into the bit:
+    // the samples at 70, 80 and 90 read the level before them, all right; a
+    // sample at 60 or 100 would read it wrong.
+    RxWave w{kRxBit, {}};
+    w.frame(start, 0x5A);
+    for (unsigned k = 1; k <= 8; ++k) {
+        bool one = 0x5A >> (k - 1) & 1;
+        uint64_t bit_start = start + k * kRxBit;
+        w.pulse(bit_start, bit_start + 6 * kSixteenth, !one);
+        w.pulse(bit_start + 9 * kSixteenth, bit_start + kRxBit, !one);
+    }
+    w.play(m, start + 11 * kRxBit);
+    EXPECT_EQ(drain(m), std::vector<uint8_t>{0x5A});
+    EXPECT_EQ(m.usart().stats().framing_errors, 4u);
+}
+
+// A falling edge starts a frame only if the start bit is still low at its
+// middle, by the same vote: a low pulse over the 7th sample alone (70 of
+// 80 Tcy) is a glitch, rejected at the 9th sample (S + 90), after which the
+// receiver takes the next edge; a low pulse over the 7th and 8th samples is
+// a start bit, so the idle line after it reads as 0xFF.
+TEST(Usart, StartBitNotLowAtItsMiddleIsRejected) {
+    for (bool brgh : {false, true}) {
+        Mcu m(bare_config());
+        receiver(m, brgh);
+        const uint64_t s = 200;
+        RxWave w{kRxBit, {}};
+        w.pulse(s, s + 75, false); // samples at s + 70 low, s + 80 and s + 90 high
+        w.frame(s + 100, 0xA5);
+        w.play(m, s + 100 + 11 * kRxBit);
+        EXPECT_EQ(drain(m), std::vector<uint8_t>{0xA5}) << "BRGH " << brgh;
+        EXPECT_EQ(m.usart().stats().framing_errors, 0u);
+
+        const uint64_t t = s + 100 + 12 * kRxBit;
+        RxWave g{kRxBit, {}};
+        g.pulse(t, t + 5 * kSixteenth, false);              // all three samples high: rejected
+        g.pulse(t + 2 * kRxBit, t + 2 * kRxBit + 85, false); // the 7th and 8th low: a start bit
+        g.play(m, t + 2 * kRxBit + 11 * kRxBit);
+        EXPECT_EQ(drain(m), std::vector<uint8_t>{0xFF}) << "BRGH " << brgh;
+        EXPECT_EQ(m.usart().stats().received, 2u);
+    }
 }
