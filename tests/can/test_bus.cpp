@@ -73,24 +73,48 @@ TEST(CanBus, SameSeedSameLogOtherSeedOtherLog) {
     EXPECT_NE(a.events, traffic({}).events); // the flips did something
 }
 
+// 0x10 with 01 02 is 64 bits (4 stuff bits): SOF in cell k, the ACK slot
+// in cell k + 55.  Without an ACK, a finds the ACK error at the end of the
+// slot (rule 3: TEC + 8) and flags in the 6 cells after; b reads the flag's
+// first bit as a dominant ACK delimiter, a form error one cell later (rule
+// 1: REC + 1), and flags until k + 62.  Then the delimiter (k + 63..70) and
+// the intermission (k + 71..73): the next SOF is in cell k + 74.  SOFs in
+// cells 1, 75, 149, ..., 445; the ACK slot of the 7th starts at 445 + 55 =
+// 500 cells = 1 ms, where noack's span ends (to= is exclusive): b
+// acknowledges it.  So 6 ACK errors, at 2000 (57 + 74 j) ns, and b receives
+// at the end of the 6th EOF bit, cell 445 + 63 = 508: 1.016 ms.  TEC 6 x 8
+// - 1 = 47 (rule 7), REC 6 - 1 = 5 (rule 8).
 TEST(CanBus, NoAckGivesAckErrorsInItsSpan) {
     Bus bus(kBit);
     TestNode a, b;
     bus.attach(a);
     bus.attach(b);
     bus.add_fault(parse_fault("noack:from=0ms:to=1ms"));
-    send(bus, 0, a, frame(0x10, {1, 2}), 0);
+    const Frame f = frame(0x10, {1, 2});
+    ASSERT_EQ(frame_length_bits(f), 64);
+    send(bus, 0, a, f, 0);
     bus.advance_to(5000000);
-    ASSERT_FALSE(a.errors.empty());
-    for (auto &[t, e] : a.errors) {
-        EXPECT_EQ(e, ErrorType::Ack);
-        EXPECT_LT(t, 1000000u + 100 * kBit);
-    }
+    std::vector<std::pair<uint64_t, ErrorType>> expected;
+    for (uint64_t j = 0; j < 6; ++j)
+        expected.emplace_back(2000 * (57 + 74 * j), ErrorType::Ack);
+    EXPECT_EQ(a.errors, expected);
+    EXPECT_EQ(b.errors.size(), 6u);
     ASSERT_EQ(b.received.size(), 1u);
-    EXPECT_GE(b.received[0].first, 1000000u);
-    EXPECT_EQ(bus.counters(0).tec, static_cast<int>(8 * a.errors.size() - 1));
+    EXPECT_EQ(b.received[0].first, 1016000u);
+    EXPECT_EQ(bus.counters(0), (Counters{47, 0, ErrorState::Active}));
+    EXPECT_EQ(bus.counters(1), (Counters{0, 5, ErrorState::Active}));
 }
 
+// a's first frame, 0x10 with 01 (56 bits), is valid for b at the end of
+// cell 56 (112 us).  From 2 ms b is away and a alone: 0x11 with 02 is 55
+// bits, SOF in cell 1001, ACK slot 46 cells later, the ACK error at its end
+// (2.096 ms), the flag 6 cells, the delimiter 8, the intermission 3: SOFs
+// 64 cells apart (a alone sees no other flag), ACK errors at 2.096 ms +
+// 128 us j.  The 8th attempt's flag fills cells 1496..1501; b is back at 3
+// ms (cell 1500), integrates on the 11 recessive cells 1502..1512 (the
+// delimiter and the intermission) and is idle for the SOF in cell 1513,
+// which it acknowledges: valid at the end of cell 1513 + 54 = 1567, 3.134
+// ms.  8 ACK errors, TEC 8 x 8 - 1 = 63; b counted nothing.
 TEST(CanBus, DisconnectedNodeMissesFramesAndIntegratesOnReturn) {
     Bus bus(kBit);
     TestNode a, b;
@@ -101,14 +125,20 @@ TEST(CanBus, DisconnectedNodeMissesFramesAndIntegratesOnReturn) {
     bus.advance_to(2000000);
     send(bus, 0, a, frame(0x11, {2}), 2000000); // b is away: no ACK
     bus.advance_to(2900000);
-    EXPECT_EQ(b.received.size(), 1u);
-    EXPECT_FALSE(a.errors.empty());
-    EXPECT_EQ(a.errors.back().second, ErrorType::Ack);
+    ASSERT_EQ(b.received.size(), 1u);
+    EXPECT_EQ(b.received[0].first, 112000u);
+    EXPECT_EQ(a.errors.size(), 7u);
     bus.advance_to(6000000);
+    std::vector<std::pair<uint64_t, ErrorType>> expected;
+    for (uint64_t j = 0; j < 8; ++j)
+        expected.emplace_back(2096000 + 128000 * j, ErrorType::Ack);
+    EXPECT_EQ(a.errors, expected);
     ASSERT_EQ(b.received.size(), 2u);
     EXPECT_EQ(b.received[1].second, frame(0x11, {2}));
-    // b waited for 11 recessive bits after it came back.
-    EXPECT_GE(b.received[1].first, 3000000u + 11 * kBit);
+    EXPECT_EQ(b.received[1].first, 3134000u);
+    EXPECT_TRUE(b.errors.empty());
+    EXPECT_EQ(bus.counters(0), (Counters{63, 0, ErrorState::Active}));
+    EXPECT_EQ(bus.counters(1), Counters{});
 }
 
 TEST(CanBus, DisconnectedTransmitterIsALoneNode) {
@@ -124,6 +154,16 @@ TEST(CanBus, DisconnectedTransmitterIsALoneNode) {
     EXPECT_EQ(bus.counters(0), (Counters{128, 0, ErrorState::Passive}));
 }
 
+// The babble, 0x000 with FF, is 57 bits; b's 0x100 with 01 differs from
+// it first at ID8 (frame bit 3, not a stuff bit): b sends it recessive,
+// reads dominant and loses at the end of cell 4 (SOF in cell 1).  Each
+// babble frame and its intermission take 60 cells, and both start again
+// together: losses at 10 us + 120 us k.  The babbler is asked at the sample
+// of the cell before each SOF, 2000 (60 k) + 1750 ns, inside the fault's
+// span up to k = 41: 42 babble frames, each valid for c at the end of cell
+// 60 k + 57 (the last at 5.034 ms), 41 of the losses and 40 frames by 4.9
+// ms.  At k = 42 the babble is over and b's frame (55 bits) starts in cell
+// 2521: sent at 2000 x (2521 + 55) = 5.152 ms.
 TEST(CanBus, BabblingNodeStarvesHigherIdentifiers) {
     Bus bus(kBit);
     TestNode a, b, c;
@@ -134,31 +174,83 @@ TEST(CanBus, BabblingNodeStarvesHigherIdentifiers) {
     send(bus, 1, b, frame(0x100, {1}), 0);
     bus.advance_to(4900000);
     EXPECT_TRUE(b.transmitted.empty());
-    EXPECT_GT(b.lost.size(), 10u);
+    EXPECT_EQ(b.lost.size(), 41u);
     EXPECT_TRUE(a.transmitted.empty()); // the babble is not a's own frame
-    EXPECT_GT(c.received.size(), 10u);
+    EXPECT_EQ(c.received.size(), 40u);
     bus.advance_to(8000000);
-    EXPECT_EQ(b.transmitted.size(), 1u);
+    std::vector<uint64_t> losses;
+    for (uint64_t k = 0; k < 42; ++k)
+        losses.push_back(10000 + 120000 * k);
+    EXPECT_EQ(b.lost, losses);
+    ASSERT_EQ(c.received.size(), 43u);
+    EXPECT_EQ(c.received[41], std::make_pair(uint64_t{5034000}, frame(0x000, {0xFF})));
+    ASSERT_EQ(b.transmitted.size(), 1u);
+    EXPECT_EQ(b.transmitted[0].first, 5152000u);
+    for (int n = 0; n < 3; ++n)
+        EXPECT_EQ(bus.counters(n), Counters{}) << n;
 }
 
+// The bus held dominant over cells 50..299 (100 to 600 us at 2 us a bit;
+// cell c is [2000 c, 2000 (c + 1)) ns) while a sends 0x10 with 01..08
+// (SOF in cell 1, frame bit i in cell 1 + i).  Its bits 49..53 (cells
+// 50..54) are dominant, bit 54 the stuff bit after them: a sends it
+// recessive and reads dominant, a bit error (rule 3: TEC 8); b reads a 6th
+// dominant bit, a stuff error (rule 1: REC 1); both at the end of cell 55,
+// 112 us.  Both flags fill cells 56..61, then each waits for a recessive
+// bit through the 238 dominant cells 62..299.  Rule 2: b's first one costs
+// it 8 (REC 9).  Rule 6: every 8th of them, cell 61 + 8k (k = 1..29, ending
+// at 2000 (62 + 8k) ns), costs 8 to the transmitter and to the receiver:
+// TEC 8 + 8k, REC 9 + 8k.  k = 11: TEC 96, REC 97, both error-warning at
+// 300 us; k = 15: TEC 128, REC 129, error-passive at 364 us; k = 29: TEC
+// 240, REC 241.  Cell 300 is recessive: delimiters 300..307, intermission
+// 308..310, and a, error-passive, suspends 311..318, so SOF is in cell 319
+// (638 us).  The 120-bit frame is valid for b at 638 + 119 x 2 = 876 us
+// (rule 8: REC 241 -> 127, back to error-warning) and sent at 878 us
+// (rule 7: TEC 239).
 TEST(CanBus, StuckDominantDrivesTransmitterErrors) {
+    using States = std::vector<std::pair<uint64_t, Counters>>;
+    using Errors = std::vector<std::pair<uint64_t, ErrorType>>;
     Bus bus(kBit);
     TestNode a, b;
     bus.attach(a);
     bus.attach(b);
     bus.add_fault(parse_fault("stuck-dominant:from=100us:to=600us"));
-    send(bus, 0, a, frame(0x10, {1, 2, 3, 4, 5, 6, 7, 8}), 0);
+    const Frame f = frame(0x10, {1, 2, 3, 4, 5, 6, 7, 8});
+    ASSERT_EQ(frame_length_bits(f), 120);
+    send(bus, 0, a, f, 0);
+    bus.advance_to(600000);
+    EXPECT_EQ(a.errors, (Errors{{112000, ErrorType::Bit}}));
+    EXPECT_EQ(b.errors, (Errors{{112000, ErrorType::Stuff}}));
+    EXPECT_EQ(bus.counters(0), (Counters{240, 0, ErrorState::Passive}));
+    EXPECT_EQ(bus.counters(1), (Counters{0, 241, ErrorState::Passive}));
     bus.advance_to(5000000);
-    EXPECT_FALSE(a.errors.empty());
-    EXPECT_FALSE(b.errors.empty());
-    // 250 dominant bits: rule 6 adds 8 for each 8 after the flags.
-    EXPECT_GE(a.states.size(), 1u);
-    EXPECT_EQ(b.received.size(), 1u); // sent again once the bus is free
+    EXPECT_EQ(a.states, (States{{300000, {96, 0, ErrorState::Warning}}, {364000, {128, 0, ErrorState::Passive}}}));
+    EXPECT_EQ(b.states, (States{{300000, {0, 97, ErrorState::Warning}},
+                                {364000, {0, 129, ErrorState::Passive}},
+                                {876000, {0, 127, ErrorState::Warning}}}));
+    ASSERT_EQ(b.received.size(), 1u); // sent again once the bus is free
+    EXPECT_EQ(b.received[0].first, 876000u);
+    ASSERT_EQ(a.transmitted.size(), 1u);
+    EXPECT_EQ(a.transmitted[0].first, 878000u);
+    EXPECT_EQ(a.errors.size(), 1u);
+    EXPECT_EQ(bus.counters(0), (Counters{239, 0, ErrorState::Passive}));
 }
 
 // A node on half the bus's bit rate: its frames reach the others as errors,
 // and it cannot receive theirs.  Its own error flags destroy their frames
 // until its REC makes it error-passive; then the two good nodes talk.
+// slow's SOF is at 2 us (its cells are 2 us); a and b (1 us cells)
+// hard-synchronise on it and read each of its bits twice: SOF, ID10, ID9 of
+// 0x123 are dominant, six samples, a stuff error at the end of their cell
+// 7 (8 us; rule 1: REC 1).  Their flags (8..14 us) meet slow's ID8, sent
+// recessive: slow loses arbitration at the end of that bit (10 us), reads
+// dominant twice more and finds its own stuff error at 14 us (REC 1), then
+// flags for 6 of its bits (14..26 us).  a and b read it as dominant after
+// their flags: the first costs 8 (rule 2), the 8th 8 more (rule 6, at 22
+// us): REC + 17 a round.  slow's delimiter and intermission end at 48 us,
+// where it starts again: rounds 46 us apart, 7 of them by 300 us (the last
+// SOF at 278 us), REC 7 x 17 = 119 for a and b (error-warning at 102, the
+// 6th round's rule-6 count at 252 us) and 7 for slow.
 TEST(CanBus, MismatchedBitRateSeesAndCausesErrors) {
     Bus bus(1000);
     TestNode a, b, slow;
@@ -168,24 +260,60 @@ TEST(CanBus, MismatchedBitRateSeesAndCausesErrors) {
     send(bus, 2, slow, frame(0x123, {0xDE, 0xAD}), 0);
     bus.advance_to(300000);
     EXPECT_TRUE(a.received.empty());
-    ASSERT_FALSE(a.errors.empty());
-    EXPECT_EQ(a.errors[0].second, ErrorType::Stuff);
-    EXPECT_FALSE(slow.errors.empty());
+    std::vector<std::pair<uint64_t, ErrorType>> flagged, own;
+    std::vector<uint64_t> lost;
+    for (uint64_t r = 0; r < 7; ++r) {
+        flagged.emplace_back(8000 + 46000 * r, ErrorType::Stuff);
+        own.emplace_back(14000 + 46000 * r, ErrorType::Stuff);
+        lost.push_back(10000 + 46000 * r);
+    }
+    EXPECT_EQ(a.errors, flagged);
+    EXPECT_EQ(b.errors, flagged);
+    EXPECT_EQ(slow.errors, own);
+    EXPECT_EQ(slow.lost, lost);
+    EXPECT_EQ(a.states, (std::vector<std::pair<uint64_t, Counters>>{{252000, {0, 102, ErrorState::Warning}}}));
+    EXPECT_EQ(bus.counters(0), (Counters{0, 119, ErrorState::Warning}));
+    EXPECT_EQ(bus.counters(2), (Counters{0, 7, ErrorState::Active}));
     slow.queue.clear();
     bus.advance_to(2000000);
-    size_t before = slow.errors.size();
+    // a's frame, misread by slow bit after bit: each error slow finds costs
+    // it 1 (rule 1) and never 8, since a and b go error-passive at their
+    // first errors here (REC 119 + 1 + 8, rules 1 and 2) and their active
+    // flags end inside slow's 12 us ones, so slow never reads a dominant bit
+    // after its flag (rules 2, 6).  From REC 7: error-warning at the 89th
+    // error (96), error-passive at the 121st (128); slow's flags are then
+    // recessive and a's frame reaches b.
     send(bus, 0, a, frame(0x321, {1, 2, 3}), 2000000);
     bus.advance_to(30000000);
     EXPECT_TRUE(slow.received.empty());
-    EXPECT_GT(slow.errors.size(), before + 100);
-    ASSERT_FALSE(slow.states.empty());
-    EXPECT_EQ(slow.states.back().second.state, ErrorState::Passive);
+    std::vector<uint64_t> phase2;
+    for (auto [t, e] : slow.errors)
+        if (t > 2000000)
+            phase2.push_back(t);
+    ASSERT_GE(phase2.size(), 121u);
+    ASSERT_EQ(slow.states.size(), 2u);
+    EXPECT_EQ(slow.states[0], std::make_pair(phase2[88], Counters{0, 96, ErrorState::Warning}));
+    EXPECT_EQ(slow.states[1], std::make_pair(phase2[120], Counters{0, 128, ErrorState::Passive}));
     ASSERT_EQ(b.received.size(), 1u);
     EXPECT_GT(b.received[0].first, slow.states.back().first);
 }
 
 // 0.5 % off: resynchronising on edges (SJW 1/8 bit) keeps the node in
 // step, as on a real bus; without resynchronisation it drifts out of the bit.
+// off's own frames pace the bus, a and b follow them within their SJW, so
+// they go through either way.  Without resynchronisation off, receiving
+// a's 0x300 (73 bits) from SOF S, samples at S + 879 + 1005 n (87.5 % of
+// 1005 ns, rounded down): bit n while 879 + 5 n < 1000, bit n + 1 from n =
+// 25.  Its 64th sample (n = 63) expects the CRC delimiter and reads bit 64,
+// the ACK slot b made dominant: a form error at the end of that cell, S +
+// 64 x 1005 = S + 64 320.  Its flag covers a's ACK delimiter sample (S + 65
+// 875): a's bit error and b's form error at S + 66 000, 1 680 ns later.
+// off's flag (6 of its cells) ends at S + 70 350, before a's and b's (S +
+// 72 000): rule 2 adds 8 to its REC at the end of the next cell, 7 x 1 005
+// ns after the error; 9 per frame: error-warning at the 11th (99),
+// error-passive at the 15th (135).  Its flags are then recessive and a's
+// 16th attempt goes through: 15 bit errors for a (TEC 120, error-warning at
+// the 12th, 96).
 TEST(CanBus, SmallBitRateErrorIsAbsorbedByResynchronisation) {
     for (unsigned sjw : {125u, 0u}) {
         Bus bus(1000);
@@ -199,15 +327,29 @@ TEST(CanBus, SmallBitRateErrorIsAbsorbedByResynchronisation) {
             bus.advance_to(i * 200000 + 100000);
         }
         bus.advance_to(2000000);
+        EXPECT_EQ(off.transmitted.size(), 5u) << sjw;
         if (sjw) {
             EXPECT_EQ(b.received.size(), 10u);
             EXPECT_EQ(off.received.size(), 5u);
             EXPECT_TRUE(off.errors.empty());
             EXPECT_TRUE(b.errors.empty());
-        } else {
-            EXPECT_FALSE(b.errors.empty());
-            EXPECT_FALSE(off.errors.empty());
+            continue;
         }
+        ASSERT_EQ(frame_length_bits(frame(0x300, {0x12, 0x34, 0})), 73);
+        ASSERT_EQ(a.errors.size(), 15u);
+        for (std::size_t k = 0; k < a.errors.size(); ++k) {
+            auto [t, e] = a.errors[k];
+            EXPECT_EQ(e, ErrorType::Bit) << k;
+            EXPECT_EQ(b.errors.at(k), std::make_pair(t, ErrorType::Form)) << k;
+            EXPECT_EQ(off.errors.at(k), std::make_pair(t - 1680, ErrorType::Form)) << k;
+        }
+        ASSERT_EQ(off.states.size(), 2u);
+        EXPECT_EQ(off.states[0], std::make_pair(off.errors[10].first + 7035, Counters{0, 99, ErrorState::Warning}));
+        EXPECT_EQ(off.states[1], std::make_pair(off.errors[14].first + 7035, Counters{0, 135, ErrorState::Passive}));
+        ASSERT_FALSE(a.transmitted.empty());
+        EXPECT_EQ(a.transmitted[0].second, frame(0x300, {0x12, 0x34, 0}));
+        EXPECT_GT(a.transmitted[0].first, off.states[1].first);
+        EXPECT_EQ(a.states, (std::vector<std::pair<uint64_t, Counters>>{{a.errors[11].first, {96, 0, ErrorState::Warning}}}));
     }
 }
 
@@ -264,6 +406,20 @@ TEST(CanBus, RetimedNodeKeepsItsGridAndTakesTheNewSamplePoint) {
 // to 128 as when alone) and the silent node's counters never change.  With
 // a third node to acknowledge, the silent node receives the frame.  Bit by
 // bit and at once agree.
+// Alone, a sends 0x123 with 01 (55 bits) from cell 1 (1 us cells): the ACK
+// error at the end of the slot, cell 47 (48 us), flag 6, delimiter 8,
+// intermission 3: 64 cells a frame; the 16th error (1.008 ms) takes TEC to
+// 128.  Error-passive, its flag is recessive and meets no dominant bit, so
+// ACK errors count no more (rule 3, exception 1), and it suspends 8 more
+// cells: 72 a frame, 13 more errors by 2 ms.  s reads the first flag bit as
+// a dominant ACK delimiter (form error, 49 us); its own flag is the passive
+// kind, done after 6 equal bits (cell 59); its delimiter's 6th cell holds
+// a's next SOF (cell 65): a second form error, 66 us.  It reads that frame
+// as flag until a's error flag gives it 6 equal bits, and is idle again for
+// the frame after: 2 errors every 2 frames, 16 while a is error-active (49
+// and 66 us + 128 us j).  The 16th frame ends the same way, so s is idle
+// for every passive-flag frame, which is valid for it at the end of the
+// 6th EOF bit: 1.087 ms + 72 us j, 13 by 2 ms.
 struct SilentNode : TestNode {
     bool silent(uint64_t) const override { return true; }
 };
@@ -282,7 +438,22 @@ TEST(CanBus, SilentNodeNeitherAcknowledgesNorSendsErrorFlagsButReceives) {
         EXPECT_EQ(bus.counters(0).tec, 128);
         EXPECT_EQ(bus.counters(1), Counters{});
         EXPECT_TRUE(s.states.empty());
-        EXPECT_FALSE(s.errors.empty()); // it sees the errors, without flagging them
+        std::vector<std::pair<uint64_t, ErrorType>> acks, forms; // it sees the errors, without flagging them
+        std::vector<uint64_t> valid, got;
+        for (uint64_t j = 0; j < 16; ++j)
+            acks.emplace_back(48000 + 64000 * j, ErrorType::Ack);
+        for (uint64_t j = 0; j < 13; ++j) {
+            acks.emplace_back(1080000 + 72000 * j, ErrorType::Ack);
+            valid.push_back(1087000 + 72000 * j);
+        }
+        for (uint64_t j = 0; j < 8; ++j)
+            for (uint64_t t : {49000, 66000})
+                forms.emplace_back(t + 128000 * j, ErrorType::Form);
+        for (auto &[t, f] : s.received)
+            got.push_back(t);
+        EXPECT_EQ(a.errors, acks) << fast;
+        EXPECT_EQ(s.errors, forms) << fast;
+        EXPECT_EQ(got, valid) << fast;
     }
     std::vector<std::string> logs[2];
     for (bool fast : {true, false}) {

@@ -48,3 +48,37 @@ TEST(CanConfinement, SuccessDecrementsToZero) {
     EXPECT_EQ(c.counters().rec, 0);
     EXPECT_EQ(c.counters().tec, 0);
 }
+
+// The thresholds are inclusive on the way up and exclusive on the way down:
+// error-warning while TEC >= 96, so 95 (96 and a success) is error-active;
+// error-passive while TEC >= 128, so one success from 128 (127) is back to
+// error-active (error-warning); bus-off at TEC >= 256, so 255 (248, a
+// success, an error) is still error-passive.  REC likewise at 96.
+TEST(CanConfinement, ThresholdsHoldOnTheWayDown) {
+    ErrorCounters c;
+    for (int i = 0; i < 12; ++i)
+        c.transmit_error();
+    EXPECT_EQ(c.state(), ErrorState::Warning);
+    EXPECT_TRUE(c.transmit_success());
+    EXPECT_EQ(c.counters(), (Counters{95, 0, ErrorState::Active}));
+    c = ErrorCounters{};
+    for (int i = 0; i < 16; ++i)
+        c.transmit_error();
+    EXPECT_EQ(c.state(), ErrorState::Passive);
+    EXPECT_TRUE(c.transmit_success());
+    EXPECT_EQ(c.counters(), (Counters{127, 0, ErrorState::Warning}));
+    for (int i = 0; i < 16; ++i)
+        c.transmit_error();
+    EXPECT_EQ(c.counters().tec, 255);
+    EXPECT_EQ(c.state(), ErrorState::Passive);
+    EXPECT_TRUE(c.transmit_error());
+    EXPECT_EQ(c.state(), ErrorState::BusOff);
+    ErrorCounters r;
+    for (int i = 0; i < 95; ++i)
+        r.receive_error();
+    EXPECT_EQ(r.state(), ErrorState::Active);
+    EXPECT_TRUE(r.receive_error()); // 96
+    EXPECT_EQ(r.state(), ErrorState::Warning);
+    EXPECT_TRUE(r.receive_success()); // 95
+    EXPECT_EQ(r.state(), ErrorState::Active);
+}

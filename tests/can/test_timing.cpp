@@ -120,7 +120,9 @@ TEST(CanTiming, LoneTransmitterBecomesErrorPassiveAndStaysAt128) {
     EXPECT_EQ(a.states[1].second, (Counters{128, 0, ErrorState::Passive}));
     EXPECT_EQ(a.states[1].first, kSof + (15 * (ack + 18) + ack + 1) * kBit);
     bus.advance_to(20000000);
-    EXPECT_GT(a.errors.size(), 100u);
+    // The 16th error at kSof + (15 x 87 + 70) bits = 1.376 ms, then one every
+    // 95 bits: 196 more by 1.376 + 196 x 0.095 = 19.996 ms, 212 in all.
+    EXPECT_EQ(a.errors.size(), 212u);
     EXPECT_EQ(bus.counters(0), (Counters{128, 0, ErrorState::Passive}));
     EXPECT_EQ(a.states.size(), 2u);
     // Error-passive attempts add the 8-bit suspend transmission.
