@@ -204,7 +204,7 @@ TEST(SlaveCanFaults, NoisyTransceiverGoesBusOffAndRecoversAfter128x11Bits) {
 TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
     FaultBench b;
     uint64_t first = b.run_to_delivery(5);
-    constexpr uint64_t kToPassiveTcy = 4000; // seed 7: error-passive at 3 260, bus-off at 7 980
+    constexpr uint64_t kToPassiveTcy = 4000; // seed 7: error-passive at 3 110, bus-off would be at 7 650
     b.rig.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + ns_spec(b.rig, first) +
                                            ":to=" + ns_spec(b.rig, first + kToPassiveTcy)));
     uint64_t second = b.run_to_delivery(6);
@@ -296,7 +296,6 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
 
     EXPECT_FALSE(counted) << "no error counted anywhere";
     MasterStandin &m = b.rig.master();
-    EXPECT_GT(m.unexpected_frames(), 800) << "100 ms of 111-bit frames";
     std::vector<SensorPacket0> during, after;
     for (const SensorPacket0 &s : m.sensor0())
         (s.cycle > start && s.cycle < end ? during : after).push_back(s);
@@ -313,7 +312,12 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
     const SensorPacket0 *first = b.answer(3);
     ASSERT_NE(first, nullptr);
     expect_silent_fault_passed(b, *first, start, end);
-    // The figures of docs/slave-firmware.md, "CAN faults".
+    // The figures of docs/slave-firmware.md, "CAN faults".  The babble
+    // frame, 0x000 with 00 11 22 33 44 55 66 77, is 108 bits and 6 stuff
+    // bits, 117 bit times with the intermission; the bus is idle at the
+    // start (the last poll and its answer were 1.5 ms before), so the
+    // babbler is asked within a bit of it and then every 117 bits, while
+    // inside the 100 000 bit times of its span: k = 0..854, 855 frames.
     EXPECT_EQ(m.unexpected_frames(), 855);
     // Regression snapshot: the first answer ends after the babble's last
     // frame, the five polls and its own frame, all bus time (lowISR queues
@@ -333,9 +337,11 @@ TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
     b.rig.bus().add_fault(can::parse_fault("disconnect:node=0:from=" + ns_spec(b.rig, start) +
                                            ":to=" + ns_spec(b.rig, end)));
     MasterStandin &m = b.rig.master();
-    int worst_master_tec = 0;
+    int worst_master_tec = 0, tec_at_start = -1;
     bool slave_counted = false;
     b.run_polling(end + 3 * kPeriodTcy, [&] {
+        if (tec_at_start < 0 && b.rig.now() >= start)
+            tec_at_start = b.rig.bus().counters(m.node()).tec;
         worst_master_tec = std::max(worst_master_tec, b.rig.bus().counters(m.node()).tec);
         slave_counted = slave_counted || b.rig.bus().counters(kSlave) != can::Counters{};
     });
@@ -353,6 +359,13 @@ TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
         answered += b.answer(k) != nullptr;
     // The figures of docs/slave-firmware.md, "CAN faults".
     EXPECT_EQ(answered, 5) << "the passive master's suspend field lets the answers in between";
+    // Rule 3: 8 for each unacknowledged poll while error-active; from 128 on
+    // its passive flag meets no dominant bit (the slave is gone), so ACK
+    // errors count no more (exception 1): the first of TEC + 8 k at or above
+    // 128.  The TEC at the fault's start is what the master's start-up
+    // (alone on the bus before the slave's module joined) left, less one
+    // per success since: 12 here (measured, not derived), so 12 + 15 x 8.
+    EXPECT_EQ(worst_master_tec, tec_at_start + 8 * ((128 - tec_at_start + 7) / 8)) << "from " << tec_at_start;
     EXPECT_EQ(worst_master_tec, 132);
     // Regression snapshot: the retried poll 3, then poll 4 (lowISR queues
     // poll 3's answer about 1 010 Tcy after its delivery, while poll 4 is on

@@ -69,8 +69,12 @@ TEST(SlaveFallZone, StepHandlerFitsTheNominalStep) {
     uint64_t best = *std::min_element(cycles.begin(), cycles.end());
     RecordProperty("step_handler_best_tcy", static_cast<int>(best));
     RecordProperty("step_handler_worst_tcy", static_cast<int>(worst));
-    // A plain step 25 Tcy, a step that prepares a fall 45 (F12): with the
-    // 3-Tcy latency 48 of the 56.
+    // Regression snapshots of what the cost model charges the compiled
+    // handler (the pass's cost table over clang's code for it, vector entry
+    // to RETFIE; docs/slave-firmware.md F4, F12), not figures worked out by
+    // hand: a plain step 25 Tcy, a step that prepares a fall 45.  The claim
+    // they stand for is the next one: with the datasheet's 3-Tcy latency the
+    // worst step takes 48 of the 56, leaving 8.
     EXPECT_EQ(best, 25u);
     EXPECT_EQ(worst, 45u);
     EXPECT_LE(worst + kDatasheetLatencyTcy, 56u - 8u);

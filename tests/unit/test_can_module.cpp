@@ -226,6 +226,24 @@ TEST(CanModule, BitErrorsDriveBusOffAndRecoveryTakes128x11RecessiveBits) {
     uint64_t passive = step(b::COMSTAT::TXBP);
     EXPECT_GE(n.read(0, sfr::TXERRCNT), 128);
     uint64_t off = step(b::COMSTAT::TXBO);
+    // Cell c is [c, c + 1) us = [10 c, 10 c + 10) Tcy; node 0 leaves
+    // configuration at 0 and its SOF fills cell 1.  It reads SOF recessive:
+    // a bit error (rule 3, TEC 8); in its active flag (cells 2..7) it reads
+    // every bit recessive, 8 each (rule 4): 56.  Node 1 finds a stuff error
+    // at the 6th dominant bit (cell 6) and flags over 7..12; node 0 reads
+    // that as the first five bits of its delimiter and the idle cell 13 as
+    // dominant: a form error (64), its flag 14..19: 72, 80, 88, 96 at the
+    // end of cell 17, TXWARN at 18 us = 180 Tcy.  Then 104, 112; node 1's
+    // flag for the form error it found in cell 14 (15..20) again passes for
+    // a delimiter, cell 21 is a form error (120), and the flag's first bit
+    // (cell 22) makes 128: TXBP at 23 us = 230 Tcy.  That flag (it began
+    // error-active) goes on to 168 (cell 27); node 1's next flag (23..28)
+    // passes for a delimiter, cell 29 is a form error (176) and, error-
+    // passive now, node 0 sends a passive flag: nobody drives dominant any
+    // more.  It reads the idle bus as 6 equal dominant bits (30..35), then
+    // waits for a recessive one that never comes: every 8th dominant bit
+    // costs 8 (rule 6), cells 43, 51, ..., the 10th (256) in cell 115:
+    // TXBO at 116 us = 1160 Tcy.
     EXPECT_EQ(warn, 180u);
     EXPECT_EQ(passive, 230u);
     EXPECT_EQ(off, 1160u);
