@@ -34,7 +34,7 @@ scope_test(table ${scope_check} table ${scope} ${pwm3} 200016)
 scope_test(png ${scope_check} png ${scope} ${pwm3})
 scope_test(vcd ${scope_check} vcd ${scope} ${pwm3})
 scope_test(deterministic ${scope_check} deterministic ${scope} ${pwm3})
-set_tests_properties(cli_scope_deterministic PROPERTIES LABELS "cli;timing")
+set_tests_properties(cli_scope_deterministic PROPERTIES LABELS "cli;determinism")
 scope_test(unknown_option ${scope_error} 2 "^scope: unknown option '--frobnicate'" --frobnicate)
 scope_test(bad_seconds ${scope_error} 2 "--seconds wants a number of seconds > 0" --seconds -1)
 scope_test(unknown_board ${scope_error} 2 "unknown board 'master' .boards: slave, slave-silent, robot." --board master)
@@ -75,6 +75,9 @@ if(TARGET slave)
   # Eight units for 3.2 s: calibration and every unit's move on one bus.
   scope_test(robot_deterministic ${scope_check} deterministic ${scope} ${PROJECT_BINARY_DIR}/firmware/slave.so
              robot 3.2)
-  set_tests_properties(cli_scope_slave_default_board cli_scope_slave_deterministic cli_scope_robot
-                       cli_scope_robot_unit0 cli_scope_robot_deterministic PROPERTIES LABELS "cli;timing")
+  # Exact periods and widths in Tcy: timing.  Identical outputs (two runs, with and without
+  # spin fast-forward, unit 0 alone and among eight): determinism.
+  set_tests_properties(cli_scope_slave_default_board cli_scope_robot PROPERTIES LABELS "cli;timing")
+  set_tests_properties(cli_scope_slave_deterministic cli_scope_robot_unit0 cli_scope_robot_deterministic
+                       PROPERTIES LABELS "cli;determinism")
 endif()

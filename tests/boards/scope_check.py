@@ -147,11 +147,13 @@ def slave_default_board(scope):
         p, w = t.get((ch, "period")), t.get((ch, "width"))
         if not p or not w or p[0] < 20:
             fail(f"{ch}: too few periods:\n{out}")
-        if abs(p[2] - 20000) > 20:
-            fail(f"{ch} mean period {p[2]} us, not 20 ms:\n{out}")
-        if not (900 <= w[1] and w[3] <= 2100):
-            fail(f"{ch} pulse widths {w[1]}..{w[3]} us outside 1-2 ms:\n{out}")
-    print("ok: the slave firmware's three channels at 20 ms")
+        # 20 ms at Tcy 100 ns, every one; the master's 0 degrees (d = 90) is
+        # 9 960 + 56 x 90 = 15 000 Tcy (docs/slave-firmware.md F4).
+        if p[5] != 200000 or p[7] != 200000:
+            fail(f"{ch} periods {p[5]:.0f}..{p[7]:.0f} Tcy, wanted 200000 exactly:\n{out}")
+        if w[5] != 15000 or w[7] != 15000:
+            fail(f"{ch} pulse widths {w[5]:.0f}..{w[7]:.0f} Tcy, wanted 15000 (0 degrees) exactly:\n{out}")
+    print("ok: the slave firmware's three channels at 200000 Tcy, 15000 Tcy wide")
     print(out)
 
 

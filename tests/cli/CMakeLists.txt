@@ -46,8 +46,9 @@ cli_test(adc_tad_valid adc ${sim} ${fil}/fil_adc_poll.so valid)
 cli_test(spin_ff_identical_toggle spin-ff ${sim} ${fil}/fil_t0_toggle.so)
 cli_test(spin_ff_identical_poll spin-ff ${sim} ${fil}/fil_t0_poll.so)
 cli_test(two_runs_identical deterministic ${sim} ${fil}/fil_priorities.so)
+# Byte-identical outputs (two runs, with and without spin fast-forward): no cycle figure.
 set_tests_properties(cli_spin_ff_identical_toggle cli_spin_ff_identical_poll cli_two_runs_identical
-  PROPERTIES LABELS "cli;timing")
+  PROPERTIES LABELS "cli;determinism")
 
 # USART options and the pseudo-terminal (tests/cli/usart_pty_check.py).
 cli_test(usart_baud_zero error ${sim} 2 "--usart-baud wants a positive number, not '0'"
