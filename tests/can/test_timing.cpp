@@ -194,6 +194,36 @@ TEST(CanTiming, ReconnectingDuringBusOffDoesNotEndIt) {
     EXPECT_GT(b.received[0].first, a.states[3].first);
 }
 
+// Rule 12 counts occurrences of 11 recessive bits, not time: with b sending
+// back to back (c acknowledging) while a is bus-off, the only such runs are
+// the gaps between frames.  0x100 with 01 is 55 bits, no recessive run
+// longer than 3 before the CRC delimiter and the ACK slot dominant, so each
+// frame gives one run: its ACK delimiter, 7 EOF bits and 3 intermission
+// bits, 58 bits apart.  The first run is b's delimiter and intermission
+// after its flag (off + 6 .. off + 17 bits), b's first SOF right after it;
+// the 128th ends with the 127th frame's intermission: a is back at off +
+// (17 + 127 x 58) bits.
+TEST(CanTiming, BusOffRecoveryCountsRunsOfElevenRecessiveBitsNotTime) {
+    Bus bus(kBit);
+    TestNode a, b, c;
+    bus.attach(a);
+    bus.attach(b);
+    bus.attach(c);
+    Frame f = frame(0x555, {0x00});
+    uint64_t off = flip_to_bus_off(bus, f);
+    send(bus, 0, a, f, 0);
+    const Frame traffic = frame(0x100, {1});
+    ASSERT_EQ(frame_length_bits(traffic), 55);
+    for (int k = 0; k < 140; ++k)
+        send(bus, 1, b, traffic, off);
+    bus.advance_to(20000000);
+    ASSERT_EQ(a.states.size(), 4u);
+    EXPECT_EQ(a.states[2], std::make_pair(off, Counters{256, 0, ErrorState::BusOff}));
+    EXPECT_EQ(a.states[3], std::make_pair(off + (17 + 127 * 58) * kBit, Counters{0, 0, ErrorState::Active}));
+    ASSERT_GE(b.transmitted.size(), 127u);
+    EXPECT_EQ(b.transmitted[0].first, off + (17 + 55) * kBit);
+}
+
 // Five equal bits at the CRC's end are followed by a stuff bit before the
 // CRC delimiter (stuffing covers the whole CRC sequence): the receivers'
 // destuffing agrees, bit by bit and at once.
