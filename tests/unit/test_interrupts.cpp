@@ -116,6 +116,25 @@ TEST_F(Priority, LowWaitsForHigh) {
     EXPECT_EQ(m.irq().stats(Vector::Low).worst_latency, 8u);
 }
 
+// INT0 has no priority bit: with IPEN it is always a high-priority source,
+// so it vectors with GIEL clear (the low vector masked).
+void int0_isr() {
+    note("H");
+    g_mcu->bus().set_bit(sfr::INTCON, b::INTCON::INT0IF, false);
+    spend(4);
+}
+
+TEST_F(Priority, Int0IsAlwaysHighPriority) {
+    m.irq().set_isr(Vector::High, &int0_isr);
+    write_at(m, 10, sfr::INTCON, 1u << b::INTCON::GIEH | 1u << b::INTCON::INT0IE); // GIEL clear
+    m.run_until(50);
+    m.irq().raise(Irq::INT0);
+    m.run_until(100);
+    EXPECT_EQ(g_log, "H@53 ");
+    EXPECT_EQ(m.irq().stats(Vector::High).count, 1u);
+    EXPECT_EQ(m.irq().stats(Vector::Low).count, 0u);
+}
+
 TEST_F(Fixture, FlagSetAgainWhilePendingIsLost) {
     m.bus().write(sfr::INTCON, 0x20); // TMR0IE, GIE off: pending, not taken
     m.irq().raise(Irq::TMR0);
