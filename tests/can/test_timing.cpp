@@ -120,7 +120,9 @@ TEST(CanTiming, LoneTransmitterBecomesErrorPassiveAndStaysAt128) {
     EXPECT_EQ(a.states[1].second, (Counters{128, 0, ErrorState::Passive}));
     EXPECT_EQ(a.states[1].first, kSof + (15 * (ack + 18) + ack + 1) * kBit);
     bus.advance_to(20000000);
-    EXPECT_GT(a.errors.size(), 100u);
+    // The 16th error at kSof + (15 x 87 + 70) bits = 1.376 ms, then one every
+    // 95 bits: 196 more by 1.376 + 196 x 0.095 = 19.996 ms, 212 in all.
+    EXPECT_EQ(a.errors.size(), 212u);
     EXPECT_EQ(bus.counters(0), (Counters{128, 0, ErrorState::Passive}));
     EXPECT_EQ(a.states.size(), 2u);
     // Error-passive attempts add the 8-bit suspend transmission.
@@ -190,6 +192,36 @@ TEST(CanTiming, ReconnectingDuringBusOffDoesNotEndIt) {
     EXPECT_EQ(a.states[3], std::make_pair(off + (6 + 128 * 11) * kBit, Counters{0, 0, ErrorState::Active}));
     ASSERT_EQ(b.received.size(), 1u) << "nothing sent in bus-off";
     EXPECT_GT(b.received[0].first, a.states[3].first);
+}
+
+// Rule 12 counts occurrences of 11 recessive bits, not time: with b sending
+// back to back (c acknowledging) while a is bus-off, the only such runs are
+// the gaps between frames.  0x100 with 01 is 55 bits, no recessive run
+// longer than 3 before the CRC delimiter and the ACK slot dominant, so each
+// frame gives one run: its ACK delimiter, 7 EOF bits and 3 intermission
+// bits, 58 bits apart.  The first run is b's delimiter and intermission
+// after its flag (off + 6 .. off + 17 bits), b's first SOF right after it;
+// the 128th ends with the 127th frame's intermission: a is back at off +
+// (17 + 127 x 58) bits.
+TEST(CanTiming, BusOffRecoveryCountsRunsOfElevenRecessiveBitsNotTime) {
+    Bus bus(kBit);
+    TestNode a, b, c;
+    bus.attach(a);
+    bus.attach(b);
+    bus.attach(c);
+    Frame f = frame(0x555, {0x00});
+    uint64_t off = flip_to_bus_off(bus, f);
+    send(bus, 0, a, f, 0);
+    const Frame traffic = frame(0x100, {1});
+    ASSERT_EQ(frame_length_bits(traffic), 55);
+    for (int k = 0; k < 140; ++k)
+        send(bus, 1, b, traffic, off);
+    bus.advance_to(20000000);
+    ASSERT_EQ(a.states.size(), 4u);
+    EXPECT_EQ(a.states[2], std::make_pair(off, Counters{256, 0, ErrorState::BusOff}));
+    EXPECT_EQ(a.states[3], std::make_pair(off + (17 + 127 * 58) * kBit, Counters{0, 0, ErrorState::Active}));
+    ASSERT_GE(b.transmitted.size(), 127u);
+    EXPECT_EQ(b.transmitted[0].first, off + (17 + 55) * kBit);
 }
 
 // Five equal bits at the CRC's end are followed by a stuff bit before the
