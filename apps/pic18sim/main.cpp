@@ -163,7 +163,7 @@ bool report_faults(System &sys) {
 int run(const RunnerOptions &o) {
     System sys;
     for (std::size_t i = 0; i < o.firmware.size(); ++i) {
-        McuConfig c{"mcu" + std::to_string(i), o.fosc_hz, o.spin_fast_forward};
+        McuConfig c{"mcu" + std::to_string(i), o.fosc_hz, o.spin_fast_forward, o.stack_bytes};
         sys.add(c, FirmwareImage::load(o.firmware[i]));
     }
     std::unique_ptr<Trace> trace = open_trace(sys, o);

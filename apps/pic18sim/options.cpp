@@ -45,6 +45,15 @@ uint64_t parse_bitrate(const std::string &v) {
     return static_cast<uint64_t>(ns);
 }
 
+// Below 16 KiB the simulator's own frames under a firmware's calls would
+// not fit; above 1 GiB is no firmware's need.
+std::size_t parse_stack(const std::string &v) {
+    std::optional<double> d = cli::number(v);
+    if (!d || *d != std::floor(*d) || *d < 16 || *d > 1048576)
+        throw UsageError("--stack wants a whole number of KiB from 16 to 1048576, not '" + v + "'");
+    return static_cast<std::size_t>(*d) * 1024;
+}
+
 // The model's range: above 64 MHz is beyond any PIC18; below 1 Hz a Tcy no
 // longer fits its picosecond count.
 double parse_fosc(const std::string &v) {
@@ -153,6 +162,10 @@ void add_run_options(CLI::App &app, RunnerOptions &o) {
     app.add_flag_callback(
         "--no-spin-ff", [&o] { o.spin_fast_forward = false; },
         "do not fast-forward side-effect-free spin loops (slower;\nresults are identical)");
+    cli::add_value(
+        app, "--stack", "KIB", [&o](const std::string &v) { o.stack_bytes = parse_stack(v); },
+        "each firmware's host stack in KiB (default 512), with a guard\npage: a deeper recursion is a "
+        "firmware fault");
 }
 
 void add_usart_options(CLI::App &app, RunnerOptions &o) {

@@ -19,6 +19,7 @@ struct RunnerOptions {
     std::vector<std::string> trace_pins;
     bool json = false;
     bool spin_fast_forward = true;
+    std::size_t stack_bytes = 512 * 1024; // each MCU's firmware host stack (--stack KIB)
     bool usart_pty = false;            // attach mcu0's USART to a pseudo-terminal
     std::string usart_pty_link;        // and make this symlink to it
     std::optional<double> usart_baud;  // the far end's baud; unset: the firmware's own rate

@@ -162,6 +162,13 @@ Json json_can(Mcu &m) {
             {"overflows", c.overflows}};
 }
 
+Json json_fault(const Mcu &m) {
+    const FirmwareFault *f = m.fault();
+    if (!f)
+        return nullptr;
+    return {{"cycle", f->cycle}, {"what", f->what_happened}};
+}
+
 Json json_mcu(Mcu &m) {
     Json unimplemented = Json::object();
     for (const auto &[addr, n] : m.bus().unimplemented_accesses())
@@ -176,6 +183,7 @@ Json json_mcu(Mcu &m) {
             {"can", json_can(m)},
             {"spin_skipped_cycles", m.spin_skipped_cycles()},
             {"main_returned_at", m.main_returned() ? Json(m.main_returned_at()) : Json(nullptr)},
+            {"fault", json_fault(m)},
             {"unimplemented_sfr", unimplemented}};
 }
 
@@ -193,6 +201,8 @@ void print_mcu_summary(std::ostream &out, Mcu &m, uint64_t cycles) {
                100.0 * static_cast<double>(m.spin_skipped_cycles()) / static_cast<double>(cycles));
     if (m.main_returned())
         fmt::print(out, "  main() returned at cycle {}; the MCU idled from there\n", m.main_returned_at());
+    if (const FirmwareFault *f = m.fault())
+        fmt::print(out, "  firmware fault at cycle {}: {}; the MCU stopped there\n", f->cycle, f->what_happened);
     for (const auto &[addr, n] : m.bus().unimplemented_accesses())
         fmt::print(out, "  warning: {} access(es) to SFR {}, which no model implements\n", n, hex3(addr));
 }

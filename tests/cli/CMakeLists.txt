@@ -107,3 +107,8 @@ cli_test(fault_recursion fault ${sim} "mcu0: .*stack overflow: the firmware used
 cli_test(fault_overrun fault ${sim} "mcu0: .*(runtime data|access to unmapped memory)" ${fw}/cli_fault_overrun.so)
 # The second of two MCUs faults; the first's trace is still written.
 cli_test(fault_second_mcu fault ${sim} "mcu1: .*null pointer access" ${fil}/fil_t0_toggle.so ${fw}/cli_fault_null.so)
+# --stack: a smaller stack overflows sooner (the same recursion, fewer frames).
+cli_test(fault_recursion_small_stack fault ${sim} "mcu0: .*stack overflow: the firmware used all of its 64 KiB host stack"
+         ${fw}/cli_fault_recursion.so --stack 64)
+cli_test(stack_too_small error ${sim} 2 "--stack wants a whole number of KiB from 16 to 1048576, not '8'"
+         ${fw}/cli_fault_null.so --cycles 10 --stack 8)

@@ -224,15 +224,18 @@ def vcd_changes(path):
     return out
 
 
-def firmware_fault(sim, pattern, *firmware):
+def firmware_fault(sim, pattern, *args):
     """A firmware fault ends the run with exit 1 and one line naming the MCU,
     the cycle and the fault; the VCD and the JSON summary still cover the run
     up to that cycle. The fault firmware (tests/cli/fw/fault.c) toggles RC0
     every 256 Tcy (Timer0, 8-bit, 1:1) and faults after its 20th toggle, so
-    the fault comes after 20 x 256 = 5120 Tcy."""
+    the fault comes after 20 x 256 = 5120 Tcy. ARGS: firmware files, then
+    other options."""
+    firmware = [a for a in args if a.endswith(".so")]
+    options = [a for a in args if not a.endswith(".so")]
     with tempfile.TemporaryDirectory() as tmp:
         vcd = os.path.join(tmp, "run.vcd")
-        r = run([sim, *firmware, "--cycles", "2000000", "--vcd", vcd, "--trace", "RC0", "--json"])
+        r = run([sim, *firmware, "--cycles", "2000000", "--vcd", vcd, "--trace", "RC0", "--json", *options])
         if r.returncode != 1:
             fail(f"exit {r.returncode}, wanted 1; stderr: {r.stderr!r}")
         m = re.search(r"^pic18sim: (mcu\d+): firmware fault at cycle (\d+): (.*)$", r.stderr, re.M)
@@ -244,6 +247,11 @@ def firmware_fault(sim, pattern, *firmware):
         summary = json.loads(r.stdout)
         if summary["cycles"] != cycle or len(summary["mcus"]) != len(firmware):
             fail(f"summary covers {summary['cycles']} cycles of {len(summary['mcus'])} MCUs, wanted {cycle}")
+        faulted = next(mcu for mcu in summary["mcus"] if mcu["name"] == m.group(1))
+        if faulted["fault"] != {"cycle": cycle, "what": m.group(3)}:
+            fail(f"summary's fault {faulted['fault']}, wanted cycle {cycle}, {m.group(3)!r}")
+        if any(mcu["fault"] is not None for mcu in summary["mcus"] if mcu is not faulted):
+            fail("a healthy MCU has a fault in the summary")
         changes = vcd_changes(vcd)
         tcy_ps = 100000  # 40 MHz
         if len(changes) < 20 * len(firmware) or changes[-1][0] > cycle * tcy_ps:
