@@ -1,17 +1,28 @@
 #include "kernel/sfr_bus.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace pic18 {
 
+namespace {
+std::string hex(uint16_t addr) {
+    char s[8];
+    std::snprintf(s, sizeof s, "0x%03X", addr);
+    return s;
+}
+} // namespace
+
 void SfrBus::define(void *owner, std::initializer_list<SfrSpec> specs) {
     for (const SfrSpec &s : specs) {
-        if (s.addr < kBase)
-            throw std::logic_error("SFR table entry below 0xF00");
+        if (s.addr < kBase || s.addr >= kBase + regs_.size())
+            throw std::logic_error("SFR table entry " + hex(s.addr) + " outside 0xF00..0xFFF");
         Reg &r = regs_[s.addr - kBase];
         if (r.owner)
-            throw std::logic_error("SFR 0x" + std::to_string(s.addr) + " declared twice");
-        r = Reg{owner, s.reset, s.writable, s.read, s.write, s.stable};
+            throw std::logic_error("SFR " + hex(s.addr) + " declared twice");
+        if (s.bits.overlapping())
+            throw std::logic_error("SFR " + hex(s.addr) + " gives a bit two access kinds");
+        r = Reg{s.reset, SfrStore(s.bits), s.stable, owner, s.read, s.pre_write, s.write};
     }
 }
 
@@ -36,9 +47,22 @@ void SfrBus::write(uint16_t addr, uint8_t value) {
         return;
     }
     uint8_t old_value = r.value;
-    r.value = static_cast<uint8_t>((old_value & ~r.writable) | (value & r.writable));
+    uint8_t new_value = r.store.apply(old_value, value);
+    if (r.pre_write) [[unlikely]] {
+        write_after_pre(r, addr, old_value, new_value);
+        return;
+    }
+    r.value = new_value;
     if (r.write)
-        r.write(r.owner, addr, old_value, r.value);
+        r.write(r.owner, addr, old_value, new_value);
+}
+
+// Out of line, so that the common path saves no registers for the call.
+void SfrBus::write_after_pre(Reg &r, uint16_t addr, uint8_t old_value, uint8_t new_value) {
+    new_value = r.pre_write(r.owner, addr, old_value, new_value);
+    r.value = new_value;
+    if (r.write)
+        r.write(r.owner, addr, old_value, new_value);
 }
 
 void SfrBus::set_bit(uint16_t addr, unsigned bit, bool on) {

@@ -31,10 +31,10 @@ Adc::Adc(Core &core, SfrBus &bus, InterruptController &irq, Port &porta, uint64_
     // ADCON0 bit 1 and ADCON1 bits 5:4 are unimplemented; ADRES is unknown
     // after power-on and reads 0 here.
     bus_.define(this, {
-        {sfr::ADCON0, 0x00, 0xFD, nullptr, wr<&Adc::write_adcon0>},
-        {sfr::ADCON1, 0x00, 0xCF, nullptr, wr<&Adc::write_adcon1>},
-        {sfr::ADRESL, 0x00, 0xFF},
-        {sfr::ADRESH, 0x00, 0xFF},
+        {sfr::ADCON0, 0x00, rw(0xFD), nullptr, wr<&Adc::write_adcon0>},
+        {sfr::ADCON1, 0x00, rw(0xCF), nullptr, wr<&Adc::write_adcon1>},
+        {sfr::ADRESL, 0x00, rw(0xFF)},
+        {sfr::ADRESH, 0x00, rw(0xFF)},
     });
     for (int ch = 0; ch < kChannels; ++ch)
         an(ch).listen([this, ch](uint64_t cycle) { on_net(ch, cycle); });

@@ -45,30 +45,29 @@ CanModule::CanModule(Core &core, SfrBus &bus, InterruptController &irq, uint64_t
     // CANCON resets to configuration mode (0x80) and so does CANSTAT's OPMODE.
     // BRGCON1-3 and the filters and masks take writes only in configuration mode.
     bus_.define(this, {
-        {sfr::CANCON, 0x80, 0xFE, nullptr, wr<&CanModule::write_cancon>},
-        {sfr::CANSTAT, 0x80, 0x00, rd<&CanModule::read_canstat>},
-        {sfr::BRGCON1, 0x00, 0xFF, nullptr, wr<&CanModule::write_config_only>},
-        {sfr::BRGCON2, 0x00, 0xFF, nullptr, wr<&CanModule::write_config_only>},
-        {sfr::BRGCON3, 0x00, 0x47, nullptr, wr<&CanModule::write_config_only>},
-        {sfr::CIOCON, 0x00, 0x30},
-        {sfr::COMSTAT, 0x00, 0xC0, nullptr, wr<&CanModule::write_comstat>},
-        {sfr::RXERRCNT, 0x00, 0x00, rd<&CanModule::read_rec>},
-        {sfr::TXERRCNT, 0x00, 0x00, rd<&CanModule::read_tec>},
-        {sfr::CANSTATRO1, 0x80, 0x00, rd<&CanModule::read_canstat>},
-        {sfr::CANSTATRO2, 0x80, 0x00, rd<&CanModule::read_canstat>},
-        {sfr::CANSTATRO3, 0x80, 0x00, rd<&CanModule::read_canstat>},
-        {sfr::CANSTATRO4, 0x80, 0x00, rd<&CanModule::read_canstat>},
+        {sfr::CANCON, 0x80, rw(0xFE), nullptr, wr<&CanModule::write_cancon>},
+        {sfr::CANSTAT, 0x80, read_only, rd<&CanModule::read_canstat>},
+        {sfr::BRGCON1, 0x00, rw(0xFF), nullptr, wr<&CanModule::write_config_only>},
+        {sfr::BRGCON2, 0x00, rw(0xFF), nullptr, wr<&CanModule::write_config_only>},
+        {sfr::BRGCON3, 0x00, rw(0x47), nullptr, wr<&CanModule::write_config_only>},
+        {sfr::CIOCON, 0x00, rw(0x30)},
+        {sfr::COMSTAT, 0x00, rw(0xC0), nullptr, wr<&CanModule::write_comstat>},
+        {sfr::RXERRCNT, 0x00, read_only, rd<&CanModule::read_rec>},
+        {sfr::TXERRCNT, 0x00, read_only, rd<&CanModule::read_tec>},
+        {sfr::CANSTATRO1, 0x80, read_only, rd<&CanModule::read_canstat>},
+        {sfr::CANSTATRO2, 0x80, read_only, rd<&CanModule::read_canstat>},
+        {sfr::CANSTATRO3, 0x80, read_only, rd<&CanModule::read_canstat>},
+        {sfr::CANSTATRO4, 0x80, read_only, rd<&CanModule::read_canstat>},
     });
     // RXF0..RXF5 and RXM0/RXM1: 0xF00-0xF1F, SIDH, SIDL, EIDH, EIDL each.
     for (uint16_t a = kFilterBase; a < kMaskBase + 8; ++a)
-        bus_.define(this, {{a, 0x00, static_cast<uint8_t>((a & 3) == 1 ? 0xEB : 0xFF), nullptr,
-                            wr<&CanModule::write_config_only>}});
+        bus_.define(this, {{a, 0x00, rw((a & 3) == 1 ? 0xEB : 0xFF), nullptr, wr<&CanModule::write_config_only>}});
     // TXB2, TXB1, TXB0, RXB1 at their own addresses and the window at
     // 0xF60-0xF6D; the hooks keep the bytes in buffers_ and apply each
     // byte's access rules.
     for (uint16_t base : {sfr::TXB2CON, sfr::TXB1CON, sfr::TXB0CON, sfr::RXB1CON, sfr::RXB0CON})
         for (uint16_t a = base; a < base + kBufferBytes; ++a)
-            bus_.define(this, {{a, 0x00, 0xFF, rd<&CanModule::read_buffer_reg>, wr<&CanModule::write_buffer_reg>}});
+            bus_.define(this, {{a, 0x00, rw(0xFF), rd<&CanModule::read_buffer_reg>, wr<&CanModule::write_buffer_reg>}});
 }
 
 int CanModule::attach(can::Bus &bus) {

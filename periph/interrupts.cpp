@@ -53,19 +53,19 @@ InterruptController::InterruptController(Core &core, SfrBus &bus) : core_(core),
     // Reset values: INTCON2 0xFF, IPR 0xFF (all high priority), RCON 0x1C
     // (POR: RI, TO, PD set; POR, BOR cleared), the rest 0.
     bus_.define(this, {
-        {sfr::INTCON, 0x00, 0xFF, nullptr, w},
-        {sfr::INTCON2, 0xFF, 0xF5, nullptr, w},
-        {sfr::INTCON3, 0xC0, 0xDB, nullptr, w},
-        {sfr::PIR1, 0x00, 0xCF, nullptr, w}, // RCIF, TXIF are read-only status
-        {sfr::PIE1, 0x00, 0xFF, nullptr, w},
-        {sfr::IPR1, 0xFF, 0xFF, nullptr, w},
-        {sfr::PIR2, 0x00, 0x1E, nullptr, w},
-        {sfr::PIE2, 0x00, 0x1E, nullptr, w},
-        {sfr::IPR2, 0x1E, 0x1E, nullptr, w},
-        {sfr::PIR3, 0x00, 0xFF, nullptr, w},
-        {sfr::PIE3, 0x00, 0xFF, nullptr, w},
-        {sfr::IPR3, 0xFF, 0xFF, nullptr, w},
-        {sfr::RCON, 0x1C, 0x93, nullptr, w},
+        {sfr::INTCON, 0x00, rw(0xFF), nullptr, w},
+        {sfr::INTCON2, 0xFF, rw(0xF5), nullptr, w},
+        {sfr::INTCON3, 0xC0, rw(0xDB), nullptr, w},
+        {sfr::PIR1, 0x00, rw(0xCF), nullptr, w}, // RCIF, TXIF are read-only status
+        {sfr::PIE1, 0x00, rw(0xFF), nullptr, w},
+        {sfr::IPR1, 0xFF, rw(0xFF), nullptr, w},
+        {sfr::PIR2, 0x00, rw(0x1E), nullptr, w},
+        {sfr::PIE2, 0x00, rw(0x1E), nullptr, w},
+        {sfr::IPR2, 0x1E, rw(0x1E), nullptr, w},
+        {sfr::PIR3, 0x00, rw(0xFF), nullptr, w},
+        {sfr::PIE3, 0x00, rw(0xFF), nullptr, w},
+        {sfr::IPR3, 0xFF, rw(0xFF), nullptr, w},
+        {sfr::RCON, 0x1C, rw(0x93), nullptr, w},
     });
     core_.set_interrupt_hook(this);
     build_groups();

@@ -11,9 +11,9 @@ Timer1::Timer1(Core &core, SfrBus &bus, InterruptController &irq, Pin &t1cki, Pi
     // T1CON bit 6 is unimplemented on the FXX8.  With RD16=0 TMR1H is the
     // moving high byte, so it is not stable either.
     bus_.define(this, {
-        {sfr::T1CON, 0x00, 0xBF, nullptr, wr<&Timer1::write_t1con>},
-        {sfr::TMR1L, 0x00, 0xFF, rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
-        {sfr::TMR1H, 0x00, 0xFF, rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
+        {sfr::T1CON, 0x00, rw(0xBF), nullptr, wr<&Timer1::write_t1con>},
+        {sfr::TMR1L, 0x00, rw(0xFF), rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
+        {sfr::TMR1H, 0x00, rw(0xFF), rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
     });
     t1cki.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level, false); });
     t1osi.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level, true); });

@@ -9,9 +9,9 @@ namespace b = pic18::bits;
 Timer2::Timer2(Core &core, SfrBus &bus, InterruptController &irq)
     : core_(core), bus_(bus), irq_(irq), flag_(this, &Timer2::on_postscaler) {
     bus_.define(this, {
-        {sfr::T2CON, 0x00, 0x7F, nullptr, wr<&Timer2::write_t2con>},
-        {sfr::PR2, 0xFF, 0xFF, nullptr, wr<&Timer2::write_pr2>},
-        {sfr::TMR2, 0x00, 0xFF, rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
+        {sfr::T2CON, 0x00, rw(0x7F), nullptr, wr<&Timer2::write_t2con>},
+        {sfr::PR2, 0xFF, rw(0xFF), nullptr, wr<&Timer2::write_pr2>},
+        {sfr::TMR2, 0x00, rw(0xFF), rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
     });
 }
 

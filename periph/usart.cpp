@@ -12,11 +12,11 @@ Usart::Usart(Core &core, SfrBus &bus, InterruptController &irq, Pin &tx, Pin &rx
     // TXSTA resets with TRMT set (TSR empty); TRMT, FERR, OERR and RX9D are
     // read-only, RCREG is written only by the receiver.
     bus_.define(this, {
-        {sfr::TXSTA, 0x02, 0xF5, nullptr, wr<&Usart::write_txsta>},
-        {sfr::RCSTA, 0x00, 0xF8, nullptr, wr<&Usart::write_rcsta>},
-        {sfr::TXREG, 0x00, 0xFF, nullptr, wr<&Usart::write_txreg>},
-        {sfr::RCREG, 0x00, 0x00, rd<&Usart::read_rcreg>, nullptr, false},
-        {sfr::SPBRG, 0x00, 0xFF},
+        {sfr::TXSTA, 0x02, rw(0xF5), nullptr, wr<&Usart::write_txsta>},
+        {sfr::RCSTA, 0x00, rw(0xF8), nullptr, wr<&Usart::write_rcsta>},
+        {sfr::TXREG, 0x00, rw(0xFF), nullptr, wr<&Usart::write_txreg>},
+        {sfr::RCREG, 0x00, read_only, rd<&Usart::read_rcreg>, nullptr, false},
+        {sfr::SPBRG, 0x00, rw(0xFF)},
     });
     rx.listen([this](uint64_t cycle, bool level) { on_rx_line(cycle, level); });
 }

@@ -6,6 +6,7 @@ function(pic18_unit_test name)
 endfunction()
 
 pic18_unit_test(test_core test_core.cpp)
+pic18_unit_test(test_sfr_bus test_sfr_bus.cpp)
 pic18_unit_test(test_timer0 test_timer0.cpp)
 pic18_unit_test(test_interrupts test_interrupts.cpp)
 pic18_unit_test(test_ports test_ports.cpp)
