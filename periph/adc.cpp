@@ -31,7 +31,8 @@ Adc::Adc(Core &core, SfrBus &bus, InterruptController &irq, Port &porta, uint64_
     // ADCON0 bit 1 and ADCON1 bits 5:4 are unimplemented; ADRES is unknown
     // after power-on and reads 0 here.
     bus_.define(this, {
-        {sfr::ADCON0, 0x00, rw(0xFD), nullptr, wr<&Adc::write_adcon0>},
+        {.addr = sfr::ADCON0, .reset = 0x00, .bits = rw(0xFD), .write = wr<&Adc::write_adcon0>,
+         .pre_write = pre<&Adc::before_adcon0>},
         {sfr::ADCON1, 0x00, rw(0xCF), nullptr, wr<&Adc::write_adcon1>},
         {sfr::ADRESL, 0x00, rw(0xFF)},
         {sfr::ADRESH, 0x00, rw(0xFF)},
@@ -147,16 +148,20 @@ void Adc::on_net(int channel, uint64_t cycle) {
         settle(cycle, an(channel).previous());
 }
 
-// GO with ADON=0 starts nothing and reads back 0; clearing GO or ADON
-// during a conversion aborts it (docs/decisions.md A4).
-void Adc::write_adcon0(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::ADCON0, old_value);
+// Before an ADCON0 write: CHOLD follows the input up to now under the old
+// channel and ADON.  GO with ADON=0 starts nothing and reads back 0
+// (docs/decisions.md A4).
+uint8_t Adc::before_adcon0(uint16_t, uint8_t, uint8_t new_value) {
     settle(core_.now(), input());
-    bus_.set(sfr::ADCON0, new_value);
-    bool on = bus_.bit(sfr::ADCON0, b::ADCON0::ADON);
-    bool go = bus_.bit(sfr::ADCON0, b::ADCON0::GO);
-    if (!on)
-        bus_.set_bit(sfr::ADCON0, b::ADCON0::GO, false);
+    if (!((new_value >> b::ADCON0::ADON) & 1))
+        new_value = static_cast<uint8_t>(new_value & ~(1u << b::ADCON0::GO));
+    return new_value;
+}
+
+// Clearing GO or ADON during a conversion aborts it (A4).
+void Adc::write_adcon0(uint16_t, uint8_t, uint8_t new_value) {
+    bool on = (new_value >> b::ADCON0::ADON) & 1;
+    bool go = (new_value >> b::ADCON0::GO) & 1;
     if (converting() && !(on && go))
         core_.cancel(done_);
     else if (!converting() && on && go)

@@ -61,6 +61,7 @@ private:
     };
     static const std::array<Pcfg, 16> kPcfg;
 
+    uint8_t before_adcon0(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_adcon0(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_adcon1(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void on_net(int channel, uint64_t cycle);

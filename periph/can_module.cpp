@@ -21,6 +21,17 @@ constexpr uint8_t kTxerr = 1u << b::TXB0CON::TXERR, kTxrtr = 1u << b::TXB0DLC::T
 // COMSTAT's error bits; the two overflow bits above them are the module's.
 constexpr uint8_t kErrorBits = 0x3F;
 
+// What a firmware write does to each byte of a buffer, CON..D7 (SIDL and
+// DLC have unimplemented bits).  TXBnCON: TXPRI; TXREQ is write_txcon's (its
+// clearing requests an abort) and the other bytes take writes only while it
+// is clear (decisions M7).  RXBnCON: RXM, RXB0DBEN on RXB0 and a clear-only
+// RXFUL (M12); the received bytes are read-only.
+using BufferBits = std::array<SfrBits, CanModule::kBufferBytes>;
+constexpr BufferBits kTxBits{rw(kTxpri), rw(0xFF), rw(0xEB), rw(0xFF), rw(0xFF), rw(0x4F), rw(0xFF),
+                             rw(0xFF),   rw(0xFF), rw(0xFF), rw(0xFF), rw(0xFF), rw(0xFF), rw(0xFF)};
+constexpr BufferBits kRxb0Bits{rw(kRxm | kDben) | clear_only(kRxful)};
+constexpr BufferBits kRxb1Bits{rw(kRxm) | clear_only(kRxful)};
+
 // RXM1:0 of RXBnCON.
 enum RxMode : uint8_t { kValid = 0, kStandardOnly = 1, kExtendedOnly = 2, kAll = 3 };
 
@@ -43,15 +54,18 @@ uint64_t field(uint8_t reg, unsigned pos, unsigned width) { return (reg >> pos) 
 CanModule::CanModule(Core &core, SfrBus &bus, InterruptController &irq, uint64_t tcy_ps)
     : core_(core), bus_(bus), irq_(irq), tcy_ps_(tcy_ps), loopback_(this, &CanModule::on_loopback) {
     // CANCON resets to configuration mode (0x80) and so does CANSTAT's OPMODE.
-    // BRGCON1-3 and the filters and masks take writes only in configuration mode.
+    // BRGCON1-3 and the filters and masks take writes only in configuration
+    // mode; COMSTAT's overflow bits stay set until firmware clears them, its
+    // error bits follow the counters (decisions M3, M11, M12).
+    constexpr SfrPreWriteFn config_only = pre<&CanModule::config_only>;
     bus_.define(this, {
         {sfr::CANCON, 0x80, rw(0xFE), nullptr, wr<&CanModule::write_cancon>},
         {sfr::CANSTAT, 0x80, read_only, rd<&CanModule::read_canstat>},
-        {sfr::BRGCON1, 0x00, rw(0xFF), nullptr, wr<&CanModule::write_config_only>},
-        {sfr::BRGCON2, 0x00, rw(0xFF), nullptr, wr<&CanModule::write_config_only>},
-        {sfr::BRGCON3, 0x00, rw(0x47), nullptr, wr<&CanModule::write_config_only>},
+        {.addr = sfr::BRGCON1, .reset = 0x00, .bits = rw(0xFF), .pre_write = config_only},
+        {.addr = sfr::BRGCON2, .reset = 0x00, .bits = rw(0xFF), .pre_write = config_only},
+        {.addr = sfr::BRGCON3, .reset = 0x00, .bits = rw(0x47), .pre_write = config_only},
         {sfr::CIOCON, 0x00, rw(0x30)},
-        {sfr::COMSTAT, 0x00, rw(0xC0), nullptr, wr<&CanModule::write_comstat>},
+        {sfr::COMSTAT, 0x00, clear_only(1u << b::COMSTAT::RXB0OVFL | 1u << b::COMSTAT::RXB1OVFL)},
         {sfr::RXERRCNT, 0x00, read_only, rd<&CanModule::read_rec>},
         {sfr::TXERRCNT, 0x00, read_only, rd<&CanModule::read_tec>},
         {sfr::CANSTATRO1, 0x80, read_only, rd<&CanModule::read_canstat>},
@@ -61,10 +75,12 @@ CanModule::CanModule(Core &core, SfrBus &bus, InterruptController &irq, uint64_t
     });
     // RXF0..RXF5 and RXM0/RXM1: 0xF00-0xF1F, SIDH, SIDL, EIDH, EIDL each.
     for (uint16_t a = kFilterBase; a < kMaskBase + 8; ++a)
-        bus_.define(this, {{a, 0x00, rw((a & 3) == 1 ? 0xEB : 0xFF), nullptr, wr<&CanModule::write_config_only>}});
+        bus_.define(this,
+                    {{.addr = a, .reset = 0x00, .bits = rw((a & 3) == 1 ? 0xEB : 0xFF), .pre_write = config_only}});
     // TXB2, TXB1, TXB0, RXB1 at their own addresses and the window at
-    // 0xF60-0xF6D; the hooks keep the bytes in buffers_ and apply each
-    // byte's access rules.
+    // 0xF60-0xF6D: the bytes live in buffers_, not in the bus, so the hooks
+    // take every written bit and kTxBits/kRxb0Bits/kRxb1Bits say what a
+    // write does to the buffer's byte.
     for (uint16_t base : {sfr::TXB2CON, sfr::TXB1CON, sfr::TXB0CON, sfr::RXB1CON, sfr::RXB0CON})
         for (uint16_t a = base; a < base + kBufferBytes; ++a)
             bus_.define(this, {{a, 0x00, rw(0xFF), rd<&CanModule::read_buffer_reg>, wr<&CanModule::write_buffer_reg>}});
@@ -134,15 +150,8 @@ uint8_t CanModule::icode() const {
     return 0;
 }
 
-void CanModule::write_config_only(uint16_t addr, uint8_t old_value, uint8_t) {
-    if (opmode_ != Mode::Config)
-        bus_.set(addr, old_value);
-}
-
-// RXB0OVFL and RXB1OVFL stay set until firmware clears them; the error
-// bits follow the counters (decisions.md).
-void CanModule::write_comstat(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::COMSTAT, static_cast<uint8_t>(old_value & (new_value | kErrorBits)));
+uint8_t CanModule::config_only(uint16_t, uint8_t old_value, uint8_t new_value) {
+    return opmode_ == Mode::Config ? new_value : old_value;
 }
 
 // The counters are 8 bits; in bus-off TEC (256 and more) reads 255.
@@ -177,29 +186,23 @@ void CanModule::write_buffer_reg(uint16_t addr, uint8_t, uint8_t new_value) {
     write_buffer(buffer_at(addr), addr & 0x0F, new_value);
 }
 
-// Firmware writes: a TX buffer only while TXREQ is clear (but CON itself
-// always), RXBnCON's RXM, RXB0DBEN and a cleared RXFUL; received bytes are
-// read-only.
+// A firmware write to a buffer byte, by kTxBits/kRxb0Bits/kRxb1Bits.
 void CanModule::write_buffer(Buffer buf, int offset, uint8_t value) {
-    uint8_t &reg = buffers_[buf][offset];
-    if (is_tx(buf)) {
-        if (offset == kCon)
-            write_txcon(buf, value);
-        else if (!(buffers_[buf][kCon] & kTxreq))
-            reg = value & (offset == kSidl ? 0xEB : offset == kDlc ? 0x4F : 0xFF);
+    if (is_tx(buf) && offset == kCon) {
+        write_txcon(buf, value);
         return;
     }
-    if (offset != kCon)
+    if (is_tx(buf) && (buffers_[buf][kCon] & kTxreq))
         return;
-    uint8_t writable = kRxm | (buf == RXB0 ? kDben : 0);
-    uint8_t full = reg & value & kRxful; // RXFUL can only be cleared
-    reg = static_cast<uint8_t>((reg & ~(writable | kRxful)) | (value & writable) | full);
+    const BufferBits &bits = is_tx(buf) ? kTxBits : buf == RXB0 ? kRxb0Bits : kRxb1Bits;
+    uint8_t &reg = buffers_[buf][offset];
+    reg = bits[offset].store(reg, value);
 }
 
 void CanModule::write_txcon(Buffer buf, uint8_t value) {
     uint8_t &con = buffers_[buf][kCon];
     int i = tx_index(buf);
-    con = static_cast<uint8_t>((con & ~kTxpri) | (value & kTxpri));
+    con = kTxBits[kCon].store(con, value);
     bool req = value & kTxreq, was = con & kTxreq;
     // The bus must learn of a request or an abort at its cycle, before other
     // MCUs run past what it causes (a lost arbitration 2 bits after SOF).

@@ -89,8 +89,7 @@ private:
     // Registers.
     void write_cancon(uint16_t addr, uint8_t old_value, uint8_t new_value);
     uint8_t read_canstat(uint16_t addr);
-    void write_config_only(uint16_t addr, uint8_t old_value, uint8_t new_value);
-    void write_comstat(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t config_only(uint16_t addr, uint8_t old_value, uint8_t new_value);
     uint8_t read_tec(uint16_t addr);
     uint8_t read_rec(uint16_t addr);
     uint8_t read_buffer_reg(uint16_t addr);

@@ -12,7 +12,8 @@ Timer0::Timer0(Core &core, SfrBus &bus, InterruptController &irq, Pin &t0cki)
     : core_(core), bus_(bus), irq_(irq), overflow_(this, &Timer0::on_overflow) {
     // T0CON resets to 0xFF: on, 8-bit, T0CKI clock, prescaler bypassed.
     bus_.define(this, {
-        {sfr::T0CON, 0xFF, rw(0xFF), nullptr, wr<&Timer0::write_t0con>},
+        {.addr = sfr::T0CON, .reset = 0xFF, .bits = rw(0xFF), .write = wr<&Timer0::write_t0con>,
+         .pre_write = pre<&Timer0::catch_up>},
         {sfr::TMR0L, 0x00, rw(0xFF), rd<&Timer0::read_tmr0l>, wr<&Timer0::write_tmr0l>, false},
         {sfr::TMR0H, 0x00, rw(0xFF), rd<&Timer0::read_tmr0h>, wr<&Timer0::write_tmr0h>},
     });
@@ -111,12 +112,15 @@ void Timer0::write_tmr0l(uint16_t, uint8_t, uint8_t new_value) {
     reschedule();
 }
 
-// Bring the count up to now under the old setting, then run on the new one.
-// The prescaler keeps its count (wrapped to the new ratio).
-void Timer0::write_t0con(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::T0CON, old_value);
+// Before a T0CON write: the count up to now runs under the old setting.
+uint8_t Timer0::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     advance(core_.now());
-    bus_.set(sfr::T0CON, new_value);
+    return new_value;
+}
+
+// Then on the new one; the prescaler keeps its count, wrapped to the new
+// ratio (decisions R2).
+void Timer0::write_t0con(uint16_t, uint8_t, uint8_t) {
     prescaler_ %= prescale();
     reschedule();
 }

@@ -27,6 +27,7 @@ private:
     uint8_t read_tmr0h(uint16_t addr);
     void write_tmr0l(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_tmr0h(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t catch_up(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_t0con(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void on_t0cki(uint64_t cycle, bool level);
     static void on_overflow(void *self, uint64_t when);

@@ -11,7 +11,8 @@ Timer1::Timer1(Core &core, SfrBus &bus, InterruptController &irq, Pin &t1cki, Pi
     // T1CON bit 6 is unimplemented on the FXX8.  With RD16=0 TMR1H is the
     // moving high byte, so it is not stable either.
     bus_.define(this, {
-        {sfr::T1CON, 0x00, rw(0xBF), nullptr, wr<&Timer1::write_t1con>},
+        {.addr = sfr::T1CON, .reset = 0x00, .bits = rw(0xBF), .write = wr<&Timer1::write_t1con>,
+         .pre_write = pre<&Timer1::catch_up>},
         {sfr::TMR1L, 0x00, rw(0xFF), rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
         {sfr::TMR1H, 0x00, rw(0xFF), rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
     });
@@ -115,12 +116,15 @@ void Timer1::write_tmr1h(uint16_t, uint8_t, uint8_t new_value) {
     load(static_cast<uint16_t>(new_value << 8 | (counter_ & 0xFF)));
 }
 
-// Bring the count up to now under the old setting, then run on the new one;
-// the prescaler keeps its count wrapped to the new ratio, as Timer0's does.
-void Timer1::write_t1con(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::T1CON, old_value);
+// Before a T1CON write: the count up to now runs under the old setting.
+uint8_t Timer1::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     advance(core_.now());
-    bus_.set(sfr::T1CON, new_value);
+    return new_value;
+}
+
+// Then on the new one; the prescaler keeps its count wrapped to the new
+// ratio, as Timer0's does (decisions R6).
+void Timer1::write_t1con(uint16_t, uint8_t, uint8_t) {
     prescaler_ %= prescale();
     reschedule();
 }

@@ -26,6 +26,7 @@ private:
     uint8_t read_tmr1h(uint16_t addr);
     void write_tmr1l(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_tmr1h(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t catch_up(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_t1con(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void on_edge(uint64_t cycle, bool level, bool from_t1osi);
     static void on_overflow(void *self, uint64_t when);

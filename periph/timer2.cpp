@@ -9,8 +9,10 @@ namespace b = pic18::bits;
 Timer2::Timer2(Core &core, SfrBus &bus, InterruptController &irq)
     : core_(core), bus_(bus), irq_(irq), flag_(this, &Timer2::on_postscaler) {
     bus_.define(this, {
-        {sfr::T2CON, 0x00, rw(0x7F), nullptr, wr<&Timer2::write_t2con>},
-        {sfr::PR2, 0xFF, rw(0xFF), nullptr, wr<&Timer2::write_pr2>},
+        {.addr = sfr::T2CON, .reset = 0x00, .bits = rw(0x7F), .write = wr<&Timer2::write_t2con>,
+         .pre_write = pre<&Timer2::catch_up>},
+        {.addr = sfr::PR2, .reset = 0xFF, .bits = rw(0xFF), .write = wr<&Timer2::write_pr2>,
+         .pre_write = pre<&Timer2::catch_up>},
         {sfr::TMR2, 0x00, rw(0xFF), rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
     });
 }
@@ -91,19 +93,18 @@ void Timer2::write_tmr2(uint16_t, uint8_t, uint8_t new_value) {
     restart(new_value);
 }
 
-void Timer2::write_t2con(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::T2CON, old_value);
+// Before a T2CON or PR2 write: the count up to now runs under the old
+// setting and against the old period; the new ones apply from here.
+uint8_t Timer2::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     advance(core_.now());
-    bus_.set(sfr::T2CON, new_value);
+    return new_value;
+}
+
+// The write clears the prescaler and the postscaler (decisions R9).
+void Timer2::write_t2con(uint16_t, uint8_t, uint8_t) {
     restart(counter_);
 }
 
-// Count up to now against the old period; the new one applies from here.
-void Timer2::write_pr2(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::PR2, old_value);
-    advance(core_.now());
-    bus_.set(sfr::PR2, new_value);
-    reschedule();
-}
+void Timer2::write_pr2(uint16_t, uint8_t, uint8_t) { reschedule(); }
 
 } // namespace pic18

@@ -22,6 +22,7 @@ public:
 private:
     uint8_t read_tmr2(uint16_t addr);
     void write_tmr2(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t catch_up(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_t2con(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_pr2(uint16_t addr, uint8_t old_value, uint8_t new_value);
     static void on_postscaler(void *self, uint64_t when);
