@@ -44,10 +44,7 @@ void Timer0::advance(uint64_t to) {
 }
 
 void Timer0::add_clocks(uint64_t clocks) {
-    uint64_t total = prescaler_ + clocks;
-    uint32_t p = prescale();
-    uint64_t increments = total / p;
-    prescaler_ = static_cast<uint32_t>(total % p);
+    uint64_t increments = prescaler_.count(clocks);
     if (eight_bit())
         counter_ = static_cast<uint16_t>((counter_ & 0xFF00) | ((counter_ + increments) & 0xFF));
     else
@@ -68,8 +65,7 @@ void Timer0::reschedule() {
     }
     uint32_t m = modulus();
     uint64_t increments = m - (counter_ & (m - 1));
-    uint64_t clocks = increments * prescale() - prescaler_;
-    core_.schedule(overflow_, std::max(base_, inhibit_until_) + clocks);
+    core_.schedule(overflow_, std::max(base_, inhibit_until_) + prescaler_.clocks_to(increments));
 }
 
 void Timer0::on_overflow(void *self, uint64_t when) {
@@ -107,7 +103,7 @@ void Timer0::write_tmr0l(uint16_t, uint8_t, uint8_t new_value) {
     advance(now);
     uint8_t high = eight_bit() ? static_cast<uint8_t>(counter_ >> 8) : tmr0h_buffer_;
     counter_ = static_cast<uint16_t>((high << 8) | new_value);
-    prescaler_ = 0;
+    prescaler_.clear();
     inhibit_until_ = now + kWriteInhibit;
     reschedule();
 }
@@ -121,7 +117,7 @@ uint8_t Timer0::catch_up(uint16_t, uint8_t, uint8_t new_value) {
 // Then on the new one; the prescaler keeps its count, wrapped to the new
 // ratio (decisions R2).
 void Timer0::write_t0con(uint16_t, uint8_t, uint8_t) {
-    prescaler_ %= prescale();
+    prescaler_.set_ratio(prescale());
     reschedule();
 }
 

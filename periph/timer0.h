@@ -7,9 +7,10 @@
 #pragma once
 
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/pin.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
+#include "periph/prescaler.h"
 
 namespace pic18 {
 
@@ -47,7 +48,7 @@ private:
     Event overflow_;
     uint16_t counter_ = 0;
     uint8_t tmr0h_buffer_ = 0;
-    uint32_t prescaler_ = 0;   // Tcy or T0CKI edges counted towards the next increment
+    Prescaler prescaler_;      // Tcy or T0CKI edges counted towards the next increment
     uint64_t base_ = 0;        // counter_ and prescaler_ are as of this cycle
     uint64_t inhibit_until_ = 0; // no counting up to and including this cycle
 };

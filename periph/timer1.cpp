@@ -34,12 +34,7 @@ void Timer1::advance(uint64_t to) {
     base_ = to;
 }
 
-void Timer1::add_clocks(uint64_t clocks) {
-    uint64_t total = prescaler_ + clocks;
-    uint32_t p = prescale();
-    prescaler_ = static_cast<uint32_t>(total % p);
-    counter_ = static_cast<uint16_t>(counter_ + total / p);
-}
+void Timer1::add_clocks(uint64_t clocks) { counter_ = static_cast<uint16_t>(counter_ + prescaler_.count(clocks)); }
 
 uint16_t Timer1::count() {
     advance(core_.now());
@@ -54,7 +49,7 @@ void Timer1::reschedule() {
         return;
     }
     uint64_t increments = 0x10000u - counter_;
-    core_.schedule(overflow_, base_ + increments * prescale() - prescaler_);
+    core_.schedule(overflow_, base_ + prescaler_.clocks_to(increments));
 }
 
 void Timer1::on_overflow(void *self, uint64_t when) {
@@ -97,7 +92,7 @@ uint8_t Timer1::read_tmr1h(uint16_t) {
 // prescaler alone.
 void Timer1::load(uint16_t value) {
     counter_ = value;
-    prescaler_ = 0;
+    prescaler_.clear();
     reschedule();
 }
 
@@ -125,7 +120,7 @@ uint8_t Timer1::catch_up(uint16_t, uint8_t, uint8_t new_value) {
 // Then on the new one; the prescaler keeps its count wrapped to the new
 // ratio, as Timer0's does (decisions R6).
 void Timer1::write_t1con(uint16_t, uint8_t, uint8_t) {
-    prescaler_ %= prescale();
+    prescaler_.set_ratio(prescale());
     reschedule();
 }
 

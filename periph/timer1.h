@@ -8,9 +8,10 @@
 #pragma once
 
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/pin.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
+#include "periph/prescaler.h"
 
 namespace pic18 {
 
@@ -46,7 +47,7 @@ private:
     Event overflow_;
     uint16_t counter_ = 0;
     uint8_t tmr1h_buffer_ = 0;
-    uint32_t prescaler_ = 0; // clocks counted towards the next increment
+    Prescaler prescaler_;    // clocks counted towards the next increment
     uint64_t base_ = 0;      // counter_ and prescaler_ are as of this cycle
 };
 

@@ -37,11 +37,8 @@ uint64_t Timer2::increments_to_match() const {
 void Timer2::advance(uint64_t to) {
     if (to <= base_)
         return;
-    if (on()) {
-        uint64_t total = prescaler_ + (to - base_);
-        prescaler_ = static_cast<uint32_t>(total % prescale());
-        add_increments(total / prescale());
-    }
+    if (on())
+        add_increments(prescaler_.count(to - base_));
     base_ = to;
 }
 
@@ -69,7 +66,7 @@ void Timer2::reschedule() {
         return;
     }
     uint64_t increments = increments_to_match() + uint64_t(postscale() - 1 - postscaler_) * period();
-    core_.schedule(flag_, base_ + increments * prescale() - prescaler_);
+    core_.schedule(flag_, base_ + prescaler_.clocks_to(increments));
 }
 
 void Timer2::on_postscaler(void *self, uint64_t when) {
@@ -83,7 +80,7 @@ uint8_t Timer2::read_tmr2(uint16_t) { return count(); }
 
 void Timer2::restart(uint8_t value) {
     counter_ = value;
-    prescaler_ = 0;
+    prescaler_.clear();
     postscaler_ = 0;
     reschedule();
 }
@@ -100,8 +97,10 @@ uint8_t Timer2::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     return new_value;
 }
 
-// The write clears the prescaler and the postscaler (decisions R9).
+// The new prescale value; the write clears the prescaler and the
+// postscaler (decisions R9).
 void Timer2::write_t2con(uint16_t, uint8_t, uint8_t) {
+    prescaler_.set_ratio(prescale());
     restart(counter_);
 }
 

@@ -7,8 +7,9 @@
 #pragma once
 
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
+#include "periph/prescaler.h"
 
 namespace pic18 {
 
@@ -42,7 +43,7 @@ private:
     InterruptController &irq_;
     Event flag_;
     uint8_t counter_ = 0;
-    uint32_t prescaler_ = 0;  // Tcy counted towards the next increment
+    Prescaler prescaler_;     // Tcy counted towards the next increment
     uint32_t postscaler_ = 0; // match resets counted towards the next TMR2IF
     uint64_t base_ = 0;       // the state above is as of this cycle
 };
