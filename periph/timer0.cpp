@@ -12,9 +12,10 @@ Timer0::Timer0(Core &core, SfrBus &bus, InterruptController &irq, Pin &t0cki)
     : core_(core), bus_(bus), irq_(irq), overflow_(this, &Timer0::on_overflow) {
     // T0CON resets to 0xFF: on, 8-bit, T0CKI clock, prescaler bypassed.
     bus_.define(this, {
-        {sfr::T0CON, 0xFF, 0xFF, nullptr, wr<&Timer0::write_t0con>},
-        {sfr::TMR0L, 0x00, 0xFF, rd<&Timer0::read_tmr0l>, wr<&Timer0::write_tmr0l>, false},
-        {sfr::TMR0H, 0x00, 0xFF, rd<&Timer0::read_tmr0h>, wr<&Timer0::write_tmr0h>},
+        {.addr = sfr::T0CON, .reset = 0xFF, .bits = rw(0xFF), .write = wr<&Timer0::write_t0con>,
+         .pre_write = pre<&Timer0::catch_up>},
+        {sfr::TMR0L, 0x00, rw(0xFF), rd<&Timer0::read_tmr0l>, wr<&Timer0::write_tmr0l>, false},
+        {sfr::TMR0H, 0x00, rw(0xFF), rd<&Timer0::read_tmr0h>, wr<&Timer0::write_tmr0h>},
     });
     t0cki.listen([this](uint64_t cycle, bool level) { on_t0cki(cycle, level); });
 }
@@ -43,10 +44,7 @@ void Timer0::advance(uint64_t to) {
 }
 
 void Timer0::add_clocks(uint64_t clocks) {
-    uint64_t total = prescaler_ + clocks;
-    uint32_t p = prescale();
-    uint64_t increments = total / p;
-    prescaler_ = static_cast<uint32_t>(total % p);
+    uint64_t increments = prescaler_.count(clocks);
     if (eight_bit())
         counter_ = static_cast<uint16_t>((counter_ & 0xFF00) | ((counter_ + increments) & 0xFF));
     else
@@ -67,8 +65,7 @@ void Timer0::reschedule() {
     }
     uint32_t m = modulus();
     uint64_t increments = m - (counter_ & (m - 1));
-    uint64_t clocks = increments * prescale() - prescaler_;
-    core_.schedule(overflow_, std::max(base_, inhibit_until_) + clocks);
+    core_.schedule(overflow_, std::max(base_, inhibit_until_) + prescaler_.clocks_to(increments));
 }
 
 void Timer0::on_overflow(void *self, uint64_t when) {
@@ -106,18 +103,21 @@ void Timer0::write_tmr0l(uint16_t, uint8_t, uint8_t new_value) {
     advance(now);
     uint8_t high = eight_bit() ? static_cast<uint8_t>(counter_ >> 8) : tmr0h_buffer_;
     counter_ = static_cast<uint16_t>((high << 8) | new_value);
-    prescaler_ = 0;
+    prescaler_.clear();
     inhibit_until_ = now + kWriteInhibit;
     reschedule();
 }
 
-// Bring the count up to now under the old setting, then run on the new one.
-// The prescaler keeps its count (wrapped to the new ratio).
-void Timer0::write_t0con(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::T0CON, old_value);
+// Before a T0CON write: the count up to now runs under the old setting.
+uint8_t Timer0::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     advance(core_.now());
-    bus_.set(sfr::T0CON, new_value);
-    prescaler_ %= prescale();
+    return new_value;
+}
+
+// Then on the new one; the prescaler keeps its count, wrapped to the new
+// ratio (decisions R2).
+void Timer0::write_t0con(uint16_t, uint8_t, uint8_t) {
+    prescaler_.set_ratio(prescale());
     reschedule();
 }
 

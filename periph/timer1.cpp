@@ -11,9 +11,10 @@ Timer1::Timer1(Core &core, SfrBus &bus, InterruptController &irq, Pin &t1cki, Pi
     // T1CON bit 6 is unimplemented on the FXX8.  With RD16=0 TMR1H is the
     // moving high byte, so it is not stable either.
     bus_.define(this, {
-        {sfr::T1CON, 0x00, 0xBF, nullptr, wr<&Timer1::write_t1con>},
-        {sfr::TMR1L, 0x00, 0xFF, rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
-        {sfr::TMR1H, 0x00, 0xFF, rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
+        {.addr = sfr::T1CON, .reset = 0x00, .bits = rw(0xBF), .write = wr<&Timer1::write_t1con>,
+         .pre_write = pre<&Timer1::catch_up>},
+        {sfr::TMR1L, 0x00, rw(0xFF), rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
+        {sfr::TMR1H, 0x00, rw(0xFF), rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
     });
     t1cki.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level, false); });
     t1osi.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level, true); });
@@ -33,12 +34,7 @@ void Timer1::advance(uint64_t to) {
     base_ = to;
 }
 
-void Timer1::add_clocks(uint64_t clocks) {
-    uint64_t total = prescaler_ + clocks;
-    uint32_t p = prescale();
-    prescaler_ = static_cast<uint32_t>(total % p);
-    counter_ = static_cast<uint16_t>(counter_ + total / p);
-}
+void Timer1::add_clocks(uint64_t clocks) { counter_ = static_cast<uint16_t>(counter_ + prescaler_.count(clocks)); }
 
 uint16_t Timer1::count() {
     advance(core_.now());
@@ -53,7 +49,7 @@ void Timer1::reschedule() {
         return;
     }
     uint64_t increments = 0x10000u - counter_;
-    core_.schedule(overflow_, base_ + increments * prescale() - prescaler_);
+    core_.schedule(overflow_, base_ + prescaler_.clocks_to(increments));
 }
 
 void Timer1::on_overflow(void *self, uint64_t when) {
@@ -96,7 +92,7 @@ uint8_t Timer1::read_tmr1h(uint16_t) {
 // prescaler alone.
 void Timer1::load(uint16_t value) {
     counter_ = value;
-    prescaler_ = 0;
+    prescaler_.clear();
     reschedule();
 }
 
@@ -115,13 +111,16 @@ void Timer1::write_tmr1h(uint16_t, uint8_t, uint8_t new_value) {
     load(static_cast<uint16_t>(new_value << 8 | (counter_ & 0xFF)));
 }
 
-// Bring the count up to now under the old setting, then run on the new one;
-// the prescaler keeps its count wrapped to the new ratio, as Timer0's does.
-void Timer1::write_t1con(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::T1CON, old_value);
+// Before a T1CON write: the count up to now runs under the old setting.
+uint8_t Timer1::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     advance(core_.now());
-    bus_.set(sfr::T1CON, new_value);
-    prescaler_ %= prescale();
+    return new_value;
+}
+
+// Then on the new one; the prescaler keeps its count wrapped to the new
+// ratio, as Timer0's does (decisions R6).
+void Timer1::write_t1con(uint16_t, uint8_t, uint8_t) {
+    prescaler_.set_ratio(prescale());
     reschedule();
 }
 

@@ -8,9 +8,10 @@
 #pragma once
 
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/pin.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
+#include "periph/prescaler.h"
 
 namespace pic18 {
 
@@ -26,6 +27,7 @@ private:
     uint8_t read_tmr1h(uint16_t addr);
     void write_tmr1l(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_tmr1h(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t catch_up(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_t1con(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void on_edge(uint64_t cycle, bool level, bool from_t1osi);
     static void on_overflow(void *self, uint64_t when);
@@ -45,7 +47,7 @@ private:
     Event overflow_;
     uint16_t counter_ = 0;
     uint8_t tmr1h_buffer_ = 0;
-    uint32_t prescaler_ = 0; // clocks counted towards the next increment
+    Prescaler prescaler_;    // clocks counted towards the next increment
     uint64_t base_ = 0;      // counter_ and prescaler_ are as of this cycle
 };
 

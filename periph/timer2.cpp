@@ -9,9 +9,11 @@ namespace b = pic18::bits;
 Timer2::Timer2(Core &core, SfrBus &bus, InterruptController &irq)
     : core_(core), bus_(bus), irq_(irq), flag_(this, &Timer2::on_postscaler) {
     bus_.define(this, {
-        {sfr::T2CON, 0x00, 0x7F, nullptr, wr<&Timer2::write_t2con>},
-        {sfr::PR2, 0xFF, 0xFF, nullptr, wr<&Timer2::write_pr2>},
-        {sfr::TMR2, 0x00, 0xFF, rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
+        {.addr = sfr::T2CON, .reset = 0x00, .bits = rw(0x7F), .write = wr<&Timer2::write_t2con>,
+         .pre_write = pre<&Timer2::catch_up>},
+        {.addr = sfr::PR2, .reset = 0xFF, .bits = rw(0xFF), .write = wr<&Timer2::write_pr2>,
+         .pre_write = pre<&Timer2::catch_up>},
+        {sfr::TMR2, 0x00, rw(0xFF), rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
     });
 }
 
@@ -35,11 +37,8 @@ uint64_t Timer2::increments_to_match() const {
 void Timer2::advance(uint64_t to) {
     if (to <= base_)
         return;
-    if (on()) {
-        uint64_t total = prescaler_ + (to - base_);
-        prescaler_ = static_cast<uint32_t>(total % prescale());
-        add_increments(total / prescale());
-    }
+    if (on())
+        add_increments(prescaler_.count(to - base_));
     base_ = to;
 }
 
@@ -67,7 +66,7 @@ void Timer2::reschedule() {
         return;
     }
     uint64_t increments = increments_to_match() + uint64_t(postscale() - 1 - postscaler_) * period();
-    core_.schedule(flag_, base_ + increments * prescale() - prescaler_);
+    core_.schedule(flag_, base_ + prescaler_.clocks_to(increments));
 }
 
 void Timer2::on_postscaler(void *self, uint64_t when) {
@@ -81,7 +80,7 @@ uint8_t Timer2::read_tmr2(uint16_t) { return count(); }
 
 void Timer2::restart(uint8_t value) {
     counter_ = value;
-    prescaler_ = 0;
+    prescaler_.clear();
     postscaler_ = 0;
     reschedule();
 }
@@ -91,19 +90,20 @@ void Timer2::write_tmr2(uint16_t, uint8_t, uint8_t new_value) {
     restart(new_value);
 }
 
-void Timer2::write_t2con(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::T2CON, old_value);
+// Before a T2CON or PR2 write: the count up to now runs under the old
+// setting and against the old period; the new ones apply from here.
+uint8_t Timer2::catch_up(uint16_t, uint8_t, uint8_t new_value) {
     advance(core_.now());
-    bus_.set(sfr::T2CON, new_value);
+    return new_value;
+}
+
+// The new prescale value; the write clears the prescaler and the
+// postscaler (decisions R9).
+void Timer2::write_t2con(uint16_t, uint8_t, uint8_t) {
+    prescaler_.set_ratio(prescale());
     restart(counter_);
 }
 
-// Count up to now against the old period; the new one applies from here.
-void Timer2::write_pr2(uint16_t, uint8_t old_value, uint8_t new_value) {
-    bus_.set(sfr::PR2, old_value);
-    advance(core_.now());
-    bus_.set(sfr::PR2, new_value);
-    reschedule();
-}
+void Timer2::write_pr2(uint16_t, uint8_t, uint8_t) { reschedule(); }
 
 } // namespace pic18

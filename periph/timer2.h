@@ -7,8 +7,9 @@
 #pragma once
 
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
+#include "periph/prescaler.h"
 
 namespace pic18 {
 
@@ -22,6 +23,7 @@ public:
 private:
     uint8_t read_tmr2(uint16_t addr);
     void write_tmr2(uint16_t addr, uint8_t old_value, uint8_t new_value);
+    uint8_t catch_up(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_t2con(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void write_pr2(uint16_t addr, uint8_t old_value, uint8_t new_value);
     static void on_postscaler(void *self, uint64_t when);
@@ -41,7 +43,7 @@ private:
     InterruptController &irq_;
     Event flag_;
     uint8_t counter_ = 0;
-    uint32_t prescaler_ = 0;  // Tcy counted towards the next increment
+    Prescaler prescaler_;     // Tcy counted towards the next increment
     uint32_t postscaler_ = 0; // match resets counted towards the next TMR2IF
     uint64_t base_ = 0;       // the state above is as of this cycle
 };
