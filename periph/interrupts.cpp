@@ -50,11 +50,12 @@ const std::array<InterruptController::Source, kIrqCount> InterruptController::kS
 
 InterruptController::InterruptController(Core &core, SfrBus &bus) : core_(core), bus_(bus) {
     constexpr SfrWriteFn w = wr<&InterruptController::write_control>;
-    // Reset values: INTCON2 0xFF, IPR 0xFF (all high priority), RCON 0x1C
+    // Reset values: INTCON2 1111 -1-1 = 0xF5 (bits 3 and 1 unimplemented,
+    // read 0), IPR 0xFF (all high priority), RCON 0x1C
     // (POR: RI, TO, PD set; POR, BOR cleared), the rest 0.
     bus_.define(this, {
         {sfr::INTCON, 0x00, rw(0xFF), nullptr, w},
-        {sfr::INTCON2, 0xFF, rw(0xF5), nullptr, w},
+        {sfr::INTCON2, 0xF5, rw(0xF5), nullptr, w},
         {sfr::INTCON3, 0xC0, rw(0xDB), nullptr, w},
         {sfr::PIR1, 0x00, rw(0xCF), nullptr, w}, // RCIF, TXIF are read-only status
         {sfr::PIE1, 0x00, rw(0xFF), nullptr, w},

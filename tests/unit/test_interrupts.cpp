@@ -156,3 +156,12 @@ TEST_F(Fixture, InterruptWithoutIsrIsAFault) {
     m.irq().raise(Irq::TMR0);
     EXPECT_THROW(m.run_until(10), SimError);
 }
+
+// The datasheet's reset values (register 8-2, INTCON2: 1111 -1-1): the
+// unimplemented bits 3 and 1 read 0 and cannot be set.
+TEST(InterruptRegisters, Intcon2ResetsTo0xF5AndKeepsItsUnimplementedBitsClear) {
+    Mcu m(McuConfig{});
+    EXPECT_EQ(m.bus().read(sfr::INTCON2), 0xF5);
+    m.bus().write(sfr::INTCON2, 0xFF);
+    EXPECT_EQ(m.bus().read(sfr::INTCON2), 0xF5);
+}
