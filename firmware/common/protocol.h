@@ -52,6 +52,9 @@
 #define PARAM_KI 1
 #define PARAM_KD 2
 #define PARAM_PIDON 3 /* value: 0 off, 1 on */
+/* Sets nothing: a request for sensor packet 1 (the master's readings of
+ * velocities and special sensors); values 0. */
+#define PARAM_POLL 0xFF
 #define PARAM_GAIN_SHIFT 4
 
 /* Sensor packet 0: byte 0 state, 1..3 positions (signed degrees), 4..6

@@ -69,6 +69,7 @@ static void applyActuation1(const byte *d) {
         case PARAM_KI: actuators.control[i].ki = v; break;
         case PARAM_KD: actuators.control[i].kd = v; break;
         case PARAM_PIDON: actuators.control[i].type = v ? true : false; break;
+        case PARAM_POLL: /* sets nothing: lowISR answers with sensor packet 1 */
         default: break;
         }
     }

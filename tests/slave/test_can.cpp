@@ -70,3 +70,56 @@ TEST(SlaveCan, ErrorPassiveIsReportedOnceTheBusIsBack) {
     EXPECT_TRUE(master.sensor0()[replies].state & STATE_CAN_ERROR);
     EXPECT_FALSE(master.sensor0()[replies + 1].state & STATE_CAN_ERROR);
 }
+
+namespace {
+
+// The pulse widths of the three channels from `from` on.
+std::array<std::vector<uint64_t>, 3> widths_from(const PwmRecorders &pwm, uint64_t from) {
+    std::array<std::vector<uint64_t>, 3> w;
+    for (int i = 0; i < 3; ++i)
+        for (const Pulse &p : pulses_from(pwm[i], from))
+            w[static_cast<std::size_t>(i)].push_back(p.width());
+    return w;
+}
+
+} // namespace
+
+// PARAM_POLL (protocol.h): an actuation packet 1 that sets nothing, answered
+// with sensor packet 1.  A PID move polled every period with values 0 gives
+// every pulse the move gives unpolled; taken for a gain or PARAM_PIDON, the
+// 0s would stall the PID or switch it off.
+TEST(SlaveCan, ParamPollSetsNothingAndIsAnsweredWithSensorPacket1) {
+    std::array<std::array<std::vector<uint64_t>, 3>, 2> widths;
+    for (bool poll : {false, true}) {
+        SlaveRig rig(rig_config("slave_nominal"));
+        PwmRecorders pwm(rig);
+        MasterStandin &master = rig.master();
+        master.actuate(0, 0, kOpenLoop, {0, 0, 0});
+        rig.run_for_ms(kCalibratedMs);
+        master.set_param(rig.now(), 0, PARAM_KP, {8, 8, 8});
+        master.set_param(rig.now(), 0, PARAM_KI, {2, 2, 2});
+        master.set_param(rig.now(), 0, PARAM_PIDON, {1, 1, 1});
+        rig.run_for_ms(20);
+        uint64_t from = rig.now();
+        master.actuate(from, 0, kOpenLoop | LOCOMOTION_CONTROL, {40, -30, 20}, {25, 25, 25});
+        std::size_t answers = master.sensor1().size();
+        for (int period = 0; period < 40; ++period) {
+            if (poll)
+                master.set_param(rig.now(), 0, PARAM_POLL, {0, 0, 0});
+            rig.run_for_ms(20);
+        }
+        widths[poll] = widths_from(pwm, from);
+        if (!poll)
+            continue;
+        ASSERT_EQ(master.sensor1().size(), answers + 40);
+        for (std::size_t k = answers; k < master.sensor1().size(); ++k)
+            EXPECT_EQ(master.sensor1()[k].seq, static_cast<uint8_t>(5 + k - answers)) << "echoes the poll's"; // 0..4 before
+        EXPECT_EQ(master.unexpected_frames(), 0);
+    }
+    for (int i = 0; i < 3; ++i) {
+        auto k = static_cast<std::size_t>(i);
+        ASSERT_GE(widths[0][k].size(), 40u);
+        EXPECT_EQ(widths[1][k], widths[0][k]) << "servo " << i;
+        EXPECT_NE(widths[0][k].front(), widths[0][k].back()) << "servo " << i << " moved";
+    }
+}
