@@ -31,3 +31,17 @@ function(slave_firmware name)
 endfunction()
 
 slave_firmware(slave)
+
+# The master program (firmware/master, with CANdrivers from firmware/common).
+set(MASTER_FIRMWARE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/master/Master.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/master/PIC.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/master/USART.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/master/CAN.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/common/CANdrivers.c
+  CACHE INTERNAL "Sources of the master firmware")
+set(MASTER_FIRMWARE_INCLUDE_DIRS
+  ${CMAKE_CURRENT_SOURCE_DIR}/common
+  ${CMAKE_CURRENT_SOURCE_DIR}/master
+  CACHE INTERNAL "Include directories of the master firmware")
+pic18_add_firmware(master SOURCES ${MASTER_FIRMWARE_SOURCES} INCLUDE_DIRS ${MASTER_FIRMWARE_INCLUDE_DIRS})
