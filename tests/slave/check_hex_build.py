@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Builds the slave firmware for the real PIC18F258 with SDCC and checks it.
+"""Builds a firmware (the slave's, the master's) for the real PIC18F258 with SDCC
+and checks it.
 
 usage: check_hex_build.py PIC18_CC OUTPUT.hex [pic18-cc options and sources...]
 
@@ -7,8 +8,8 @@ Runs `PIC18_CC --hex --size -o OUTPUT.hex ...` and fails (never skips: no
 SDCC is a failure too) unless it succeeds, its --size report puts program
 memory within the part's 32768 bytes and RAM within its 1536, the .hex is a
 well-formed Intel HEX file whose program bytes all lie below 0x8000 and
-which carries Slave.c's configuration words, and the .cod (gpsim's symbols)
-and .map exist beside it.
+which carries the configuration words both programs set (Slave.c,
+Master.c), and the .cod (gpsim's symbols) and .map exist beside it.
 """
 import os
 import re
@@ -20,8 +21,8 @@ RAM_BYTES = 1536
 # Addresses outside program memory that a .hex may carry: the ID locations
 # (0x200000..7) and the configuration words (0x300000..0x30000D).
 EXTRA_RANGES = [(0x200000, 0x200008), (0x300000, 0x30000E)]
-# Slave.c's #pragma config OSC = HSPLL, WDT = OFF, LVP = OFF, as the
-# datasheet's configuration registers encode it: CONFIG1H OSCSEN (bit 5) 1
+# Slave.c's and Master.c's #pragma config OSC = HSPLL, WDT = OFF, LVP = OFF,
+# as the datasheet's configuration registers encode it: CONFIG1H OSCSEN (bit 5) 1
 # = switch-over off, FOSC2:0 110 = HS with the 4x PLL; CONFIG2H WDTPS2:0
 # 111 (reset value), WDTEN 0; CONFIG4L DEBUG 1 = off, LVP 0, STVREN 1.
 CONFIG_WORDS = {0x300001: 0x26, 0x300003: 0x0E, 0x300006: 0x81}

@@ -1,0 +1,168 @@
+// The master's error replies: a command cut short by an inter-byte gap, a
+// far end at the wrong baud (framing errors), a unit that does not answer
+// (MESSAGE_CANERROR after CAN_TRIES attempts of CAN_ANSWER_MS), and
+// READCANSTAT's read-and-clear of the master's CAN error state.
+#include "exchange.h"
+
+#include "can/faults.h"
+
+using namespace pic18;
+using namespace pic18::test;
+
+namespace {
+
+constexpr uint64_t kGapTcy = RX_GAP_MS * kTcyPerMs;        // 500 000
+constexpr uint64_t kAnswerTcy = CAN_ANSWER_MS * kTcyPerMs; // 20 000
+// The receiver takes a word at its stop bit's third sample, 9 9/16 bits
+// after the start edge (decisions U4): 842 Tcy, 38 before the stop bit ends.
+constexpr uint64_t kRcifBeforeEnd = kByteTcy - 842;
+
+// Unit `unit` off the bus from cycle `from` (to `to`, if not 0).
+std::string disconnect(MasterBench &b, int unit, uint64_t from, uint64_t to = 0) {
+    std::string spec = "disconnect:node=" + std::to_string(MasterBench::unit_node(unit)) +
+                       ":from=" + std::to_string(b.master().can().to_ns(from)) + "ns";
+    if (to)
+        spec += ":to=" + std::to_string(b.master().can().to_ns(to)) + "ns";
+    return spec;
+}
+
+} // namespace
+
+// Three bytes, then silence: RX_GAP_MS after the third the master answers
+// MESSAGE_RXERROR with the bytes it got and zeros; the next command is
+// received whole.
+TEST(MasterErrors, CommandCutShortGetsTheReceptionErrorAfterTheGap) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    uint64_t end = b.send(std::vector<uint8_t>{CMD_APPLYJOINT, 2, APPLY_DURATION});
+    ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 2 * kFrameTcy));
+    EXPECT_EQ(b.reply(0), (Message{MESSAGE_RXERROR, 2, APPLY_DURATION, 0, 0, 0})) << hex(b.reply(0));
+    // The timer starts at the third byte's RCIF at the earliest; then the
+    // six bytes of the reply.  Above that: the ISR's code at both ends, a
+    // regression snapshot.
+    uint64_t latency = b.reply_end(0) - end;
+    EXPECT_GE(latency, kGapTcy + kFrameTcy - kRcifBeforeEnd);
+    EXPECT_EQ(latency, 505711u) << "snapshot";
+    EXPECT_TRUE(b.frames().empty());
+    Exchange x = transact(b, {CMD_TEST, 0, 0, 0, 0, 0});
+    EXPECT_EQ(x.reply, (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5})) << hex(x.reply);
+}
+
+// A gap just short of RX_GAP_MS between two bytes does not cut the command.
+TEST(MasterErrors, GapShorterThanTheTimeoutKeepsTheCommand) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    uint64_t first = b.send(std::vector<uint8_t>{CMD_TEST, 0, 0});
+    // The timer restarted at the third byte's RCIF (first - 38 + its ISR):
+    // the rest of the command comes 1 ms before it would run out.
+    b.run_until(first + kGapTcy - kTcyPerMs);
+    ASSERT_TRUE(b.received().empty());
+    uint64_t end = b.send(std::vector<uint8_t>{0, 0, 0});
+    ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + 2 * kFrameTcy));
+    EXPECT_EQ(b.reply(0), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5})) << hex(b.reply(0));
+}
+
+// The host's 115 200 Bd against the master's 113 636 (-1.36 %): every bit
+// is sampled within the UART's tolerance, both ways (decisions L1).
+TEST(MasterErrors, HostAt115200BdTalksToTheMaster) {
+    MasterBench b({.units = 1, .pc_baud = SERIAL_HOST_BAUD});
+    Exchange x = transact(b, {CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0});
+    EXPECT_EQ(x.reply[MSG_CODE], CMD_READJOINT) << hex(x.reply);
+    EXPECT_EQ(b.master().usart().stats().framing_errors, 0u);
+    for (const SerialWord &w : b.received())
+        EXPECT_FALSE(w.framing_error);
+}
+
+// A PC at half the rate: the master's receiver finds stop bits at 0
+// (FERR) and answers MESSAGE_RXERROR, which a receiver at the master's
+// own rate reads on RC6; nothing goes on the bus.
+TEST(MasterErrors, FarEndAtAWrongBaudIsAReceptionError) {
+    MasterBench b({.units = 1, .pc_baud = 57600});
+    EdgeRecorder tx(b.master().pin("RC6"), "RC6");
+    b.run_until(kStartCycle);
+    uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
+    b.run_until(end + kGapTcy + 2 * kFrameTcy);
+    EXPECT_GT(b.master().usart().stats().framing_errors, 0u);
+    std::vector<uint8_t> replies = decode_uart(tx, SERIAL_BIT_TCY);
+    ASSERT_GE(replies.size(), static_cast<std::size_t>(SERIAL_FRAME_BYTES));
+    EXPECT_EQ(replies.size() % SERIAL_FRAME_BYTES, 0u);
+    for (std::size_t k = 0; k < replies.size(); k += SERIAL_FRAME_BYTES)
+        EXPECT_EQ(replies[k], MESSAGE_RXERROR) << "reply " << k / SERIAL_FRAME_BYTES;
+    EXPECT_TRUE(b.frames().empty());
+}
+
+// A unit cut off the bus: no node acknowledges the master's frame, which
+// its module repeats until the attempt's CAN_ANSWER_MS run out; after
+// CAN_TRIES attempts MESSAGE_CANERROR.  The unanswered frames took the
+// master's TEC to error-passive (16 ACK errors of 8; passive ACK errors
+// count no more).
+TEST(MasterErrors, UnitOffTheBusGetsTheCanErrorAfterTheRetries) {
+    MasterBench b;
+    b.bus().add_fault(can::parse_fault(disconnect(b, 0, 0)));
+    Message m{CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0};
+    Exchange x = transact(b, m);
+    EXPECT_EQ(x.reply, with_code(m, MESSAGE_CANERROR)) << hex(x.reply);
+    // Three attempts of 20 000 Tcy, then the reply's six bytes; above that
+    // the ISR's code for the command, each retry and the reply, a snapshot.
+    EXPECT_GE(x.latency(), CAN_TRIES * kAnswerTcy + kFrameTcy);
+    EXPECT_EQ(x.latency(), 66791u) << "snapshot";
+    EXPECT_EQ(b.master().can().counters().tec, 128);
+    EXPECT_TRUE(b.frames().empty());
+    // Nothing is left pending: the bus is quiet after the reply.
+    uint64_t errors = b.master().can().stats().errors;
+    b.run_until(b.now() + 5 * kTcyPerMs);
+    EXPECT_EQ(b.master().can().stats().errors, errors);
+}
+
+// With another unit on the bus the frames are acknowledged, so each
+// attempt is one frame: three, CAN_ANSWER_MS apart plus the retry's code,
+// each with the next sequence number; the master's counters stay at 0.
+TEST(MasterErrors, UnansweredButAcknowledgedRequestIsSentThreeTimes) {
+    MasterBench b({.units = 2});
+    b.bus().add_fault(can::parse_fault(disconnect(b, 1, 0)));
+    Message m{CMD_APPLYJOINT, 1, APPLY_POSITION, 10, 20, 30};
+    Exchange x = transact(b, m);
+    EXPECT_EQ(x.reply, with_code(m, MESSAGE_CANERROR)) << hex(x.reply);
+    std::vector<BusFrame> tries = b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 1));
+    ASSERT_EQ(tries.size(), static_cast<std::size_t>(CAN_TRIES));
+    for (std::size_t k = 0; k < tries.size(); ++k) {
+        EXPECT_EQ(tries[k].frame.data[ACT0_SEQ], k);
+        EXPECT_EQ(tries[k].frame.data[ACT0_POS(2)], 30);
+        if (k > 0) {
+            EXPECT_GE(tries[k].cycle - tries[k - 1].cycle, kAnswerTcy);
+            EXPECT_EQ(tries[k].cycle - tries[k - 1].cycle, 20230u) << "snapshot";
+        }
+    }
+    EXPECT_EQ(b.master().can().counters().tec, 0);
+    Exchange s = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
+    EXPECT_EQ(s.reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x00, 0x00})) << hex(s.reply);
+}
+
+// READCANSTAT reads and clears: the state it reports is the worst since
+// the last READCANSTAT, its counters the present ones.  The master goes
+// error-passive against a unit off the bus; back on, successful frames
+// take TEC down by 1 each; the next READCANSTAT still says passive (what
+// happened since the last), the one after it active.
+TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    uint64_t back = kStartCycle + CAN_TRIES * kAnswerTcy + 2 * kFrameTcy;
+    b.bus().add_fault(can::parse_fault(disconnect(b, 0, 0, back)));
+    ASSERT_EQ(transact(b, {CMD_READJOINT, 0, 0, 0, 0, 0}).reply[MSG_CODE], MESSAGE_CANERROR);
+    b.run_until(back);
+    int polls = 0;
+    while (b.master().can().counters().tec >= 128 && polls < 20) {
+        ASSERT_EQ(transact(b, {CMD_READJOINT, 0, 0, 0, 0, 0}).reply[MSG_CODE], CMD_READJOINT);
+        ++polls;
+    }
+    EXPECT_EQ(polls, 1) << "TEC 128 - 1";
+    const uint8_t tec = static_cast<uint8_t>(b.master().can().counters().tec);
+    // TEC above 95 is the warning level (COMSTAT TXWARN, EWARN); 128 was
+    // error-passive (TXBP).
+    constexpr uint8_t kWarn = 0x04 | 0x01, kTxbp = 0x10;
+    Exchange first = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
+    EXPECT_EQ(first.reply, (Message{CMD_READCANSTAT, CAN_STATE_PASSIVE, tec, 0, 0x01, kTxbp | kWarn}))
+        << hex(first.reply);
+    Exchange second = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
+    EXPECT_EQ(second.reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, tec, 0, 0x01, kWarn})) << hex(second.reply);
+}
