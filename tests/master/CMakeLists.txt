@@ -1,6 +1,6 @@
 # The master firmware (firmware/master) in the loop: the PC on its serial
 # line, slave units (target `slave`) on its CAN bus.
-set(master_test_sources test_commands.cpp test_errors.cpp)
+set(master_test_sources test_commands.cpp test_errors.cpp test_timing.cpp)
 add_executable(test_master master_bench.cpp ${master_test_sources})
 target_link_libraries(test_master PRIVATE pic18boards GTest::gtest_main)
 target_compile_definitions(test_master PRIVATE

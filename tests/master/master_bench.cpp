@@ -35,11 +35,13 @@ MasterBench::MasterBench(MasterBenchConfig config) : config_(config) {
 
 MasterBench::~MasterBench() = default;
 
+// The line's frames follow each other with no gap (io/serial_line.h).
 uint64_t MasterBench::send(const std::vector<uint8_t> &bytes) {
-    uint64_t start = now();
+    uint64_t start = std::max(now(), line_free_);
     for (uint8_t b : bytes)
         line_->send(b);
-    return start + static_cast<uint64_t>(std::llround(10.0 * static_cast<double>(bytes.size()) * pc_bit_cycles()));
+    line_free_ = start + static_cast<uint64_t>(std::llround(10.0 * static_cast<double>(bytes.size()) * pc_bit_cycles()));
+    return line_free_;
 }
 
 void MasterBench::run_until(uint64_t cycle) {

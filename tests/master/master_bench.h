@@ -53,8 +53,8 @@ public:
     static int unit_node(int i) { return i + 1; }
     uint64_t now() const { return system_.now(); }
 
-    // The PC sends `bytes` back to back from now; returns the cycle at which
-    // the last one's stop bit ends.
+    // The PC sends `bytes` back to back from now, or after the bytes still
+    // queued; returns the cycle at which the last one's stop bit ends.
     uint64_t send(const std::vector<uint8_t> &bytes);
     uint64_t send(const Message &m) { return send(std::vector<uint8_t>(m.begin(), m.end())); }
     // Runs firmwares, bus and plant (1 ms steps, decisions B1) to `cycle`.
@@ -81,6 +81,7 @@ private:
     MemoryStream pc_;
     std::unique_ptr<SerialLine> line_;
     std::vector<BusFrame> frames_;
+    uint64_t line_free_ = 0; // the last queued byte's stop bit ends
 };
 
 // A serial line decoded from a pin's edges at `bit` Tcy per bit (8N1, one
