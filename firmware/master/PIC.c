@@ -119,4 +119,8 @@ void __interrupt() isr(void) {
         gapTimeout();
     if (PIE1bits.TXIE && PIR1bits.TXIF)
         transmit();
+#if defined(ISR_EXTRA_TCY)
+    /* Stands for a slower interrupt routine: the overrun test's variant. */
+    _delay(ISR_EXTRA_TCY);
+#endif
 }

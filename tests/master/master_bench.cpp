@@ -22,7 +22,7 @@ SlaveUnitSpec unit_spec(int scu) {
 
 // Every MCU joins the system before the bus: the master is node 0.
 MasterBench::MasterBench(MasterBenchConfig config) : config_(config) {
-    master_ = &system_.add(McuConfig{"master"}, FirmwareImage::load(MASTER_FIRMWARE));
+    master_ = &system_.add(McuConfig{"master"}, FirmwareImage::load(config_.master_firmware));
     auto slave = FirmwareImage::load(SLAVE_FIRMWARE);
     for (int i = 0; i < config_.units; ++i) {
         Mcu &m = system_.add(McuConfig{"slave" + std::to_string(i)}, slave);

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace pic18::test {
@@ -37,6 +38,7 @@ struct BusFrame {
 struct MasterBenchConfig {
     int units = 1;       // SCU ids 0..units-1
     double pc_baud = 0;  // 0: the master's own rate, exactly
+    std::string master_firmware = MASTER_FIRMWARE; // a variant built by tests/master
 };
 
 class MasterBench {

@@ -166,3 +166,28 @@ TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
     Exchange second = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
     EXPECT_EQ(second.reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, tec, 0, 0x01, kWarn})) << hex(second.reply);
 }
+
+// An ISR 3 000 Tcy slower (variant ISR_EXTRA_TCY): the pass that takes a
+// command's first byte is still running when its fourth completes, with
+// the second and third in the FIFO, so the fourth overruns (OERR).  The
+// master reports the command with MESSAGE_RXERROR, and toggling CREN
+// restarted the receiver: a command sent slowly, a byte every 3 ms (one
+// byte per pass), is then answered.
+TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
+    MasterBench b({.units = 1, .pc_baud = 0, .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
+    b.run_until(kStartCycle);
+    uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
+    ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 4 * kFrameTcy));
+    EXPECT_GE(b.master().usart().stats().overruns, 1u);
+    EXPECT_EQ(b.reply(0)[MSG_CODE], MESSAGE_RXERROR) << hex(b.reply(0));
+    b.run_until(b.now() + kGapTcy + kTcyPerMs); // any rest of the broken command cut short
+    std::size_t before = b.received().size() / SERIAL_FRAME_BYTES * SERIAL_FRAME_BYTES;
+    uint64_t overruns = b.master().usart().stats().overruns;
+    for (uint8_t byte : Message{CMD_TEST, 0, 0, 0, 0, 0}) {
+        b.send(std::vector<uint8_t>{byte});
+        b.run_until(b.now() + 3 * kTcyPerMs);
+    }
+    ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + 4 * kFrameTcy));
+    EXPECT_EQ(b.reply(before / SERIAL_FRAME_BYTES), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5}));
+    EXPECT_EQ(b.master().usart().stats().overruns, overruns);
+}
