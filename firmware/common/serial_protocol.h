@@ -93,5 +93,9 @@
  * the SCU's answer, before MESSAGE_CANERROR. */
 #define CAN_ANSWER_MS 2
 #define CAN_TRIES 3
+/* The PC's side: a reply not in within PC_READ_MS is asked for again with
+ * MESSAGE_ERROR; a command is given up after PC_MAX_TRIES attempts. */
+#define PC_READ_MS 100
+#define PC_MAX_TRIES 5
 
 #endif

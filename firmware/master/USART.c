@@ -8,7 +8,7 @@
 #include "protocol.h"
 #include "serial_protocol.h"
 
-#define TXSTA_INIT 0x24 /* TXEN, BRGH, asynchronous, 8 bits */
+#define TXSTA_INIT (0x20 | SERIAL_BRGH << 2) /* TXEN, BRGH, asynchronous, 8 bits */
 #define RCSTA_INIT 0x90 /* SPEN, CREN, 8 bits */
 
 /* Timer0, 16 bits at 1:8: RX_GAP_MS = 50 ms = 500 000 Tcy = 62 500 counts
