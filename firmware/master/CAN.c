@@ -201,10 +201,10 @@ void canReadStatus(byte *reply) {
 }
 
 /* COMSTAT's error bits follow the counters and cannot be written; writing
- * 0 clears RXB0OVFL and RXB1OVFL. */
+ * 0 clears RXB0OVFL and RXB1OVFL.  Nothing is left to abort, even in
+ * bus-off: every attempt is aborted when its time runs out, and the module
+ * leaves bus-off by itself after 128 x 11 recessive bits. */
 void canClearStatus(void) {
-    if (COMSTAT & COMSTAT_TXBO)
-        abortPending();
     COMSTAT = 0;
     comstatSeen = 0;
 }

@@ -19,9 +19,7 @@ void canSendMsg(byte scu, byte packet);
  * true when it answers the outstanding request. */
 bool canReceiveMsg(byte buffer);
 /* Forget the errors seen (the manual: reset the CAN bus error state):
- * the error bits latched since the last call and COMSTAT's overflow bits;
- * in bus-off the pending frames are aborted, and the module comes back by
- * itself after 128 x 11 recessive bits. */
+ * the error bits latched since the last call and COMSTAT's overflow bits. */
 void canClearStatus(void);
 
 /* A request is outstanding. */

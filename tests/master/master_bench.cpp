@@ -40,7 +40,8 @@ uint64_t MasterBench::send(const std::vector<uint8_t> &bytes) {
     uint64_t start = std::max(now(), line_free_);
     for (uint8_t b : bytes)
         line_->send(b);
-    line_free_ = start + static_cast<uint64_t>(std::llround(10.0 * static_cast<double>(bytes.size()) * pc_bit_cycles()));
+    double bits = 10.0 * static_cast<double>(bytes.size());
+    line_free_ = start + static_cast<uint64_t>(std::llround(bits * pc_bit_cycles()));
     return line_free_;
 }
 

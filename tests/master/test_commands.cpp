@@ -51,7 +51,8 @@ TEST(MasterCommands, ReadJointPositionsCarriesSensorPacket0) {
     EXPECT_EQ(t.request.data, bytes({kStartFlags, 0, 0, 0, 0, 0, 0, 0}));
     EXPECT_EQ(t.answer.id, PROTO_ID(PROTO_KIND_SENS0, 0));
     const auto &s = t.answer.data;
-    EXPECT_EQ(x.reply, (Message{CMD_READJOINT, 0x00, s[SENS0_STATE], s[SENS0_POS(0)], s[SENS0_POS(1)], s[SENS0_POS(2)]}))
+    EXPECT_EQ(x.reply,
+              (Message{CMD_READJOINT, 0x00, s[SENS0_STATE], s[SENS0_POS(0)], s[SENS0_POS(1)], s[SENS0_POS(2)]}))
         << hex(x.reply);
 }
 
@@ -210,7 +211,8 @@ TEST(MasterCommands, InvalidParametersGetInvreqAndNoCanTraffic) {
 // An unknown code: most likely a frame out of step, so a reception error.
 TEST(MasterCommands, UnknownCodeGetsTheReceptionError) {
     MasterBench b;
-    for (const Message &m : {Message{0x00, 1, 2, 3, 4, 5}, Message{0x07, 1, 2, 3, 4, 5}, Message{0xFB, 0, 0, 0, 0, 0}}) {
+    for (const Message &m :
+         {Message{0x00, 1, 2, 3, 4, 5}, Message{0x07, 1, 2, 3, 4, 5}, Message{0xFB, 0, 0, 0, 0, 0}}) {
         Exchange x = transact(b, m);
         EXPECT_EQ(x.reply, with_code(m, MESSAGE_RXERROR)) << hex(m);
     }

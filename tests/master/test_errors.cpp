@@ -174,7 +174,8 @@ TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
 // restarted the receiver: a command sent slowly, a byte every 3 ms (one
 // byte per pass), is then answered.
 TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
-    MasterBench b({.units = 1, .pc_baud = 0, .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
+    MasterBench b({.units = 1, .pc_baud = 0,
+                   .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
     b.run_until(kStartCycle);
     uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
     ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 4 * kFrameTcy));
@@ -190,4 +191,32 @@ TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
     ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + 4 * kFrameTcy));
     EXPECT_EQ(b.reply(before / SERIAL_FRAME_BYTES), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5}));
     EXPECT_EQ(b.master().usart().stats().overruns, overruns);
+}
+
+// Noise on the master's transceiver for 3 ms from the request (every
+// sample flipped with p = 0.1): its own frame fails again and again, the
+// master goes bus-off and its module leaves bus-off by itself once the
+// noise is gone.  The first attempt, aborted at its timeout, never went
+// out; the second (sequence number 1) does once the module is back, and is
+// answered.  READCANSTAT then reports the bus-off it missed, with TEC and
+// REC back at 0, and the one after it a clean state.
+TEST(MasterErrors, BusOffDuringARequestIsReportedOnceTheModuleIsBack) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    const uint64_t noise_end = kStartCycle + 3 * kTcyPerMs;
+    b.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" +
+                                       std::to_string(b.master().can().to_ns(kStartCycle)) + "ns:to=" +
+                                       std::to_string(b.master().can().to_ns(noise_end)) + "ns"));
+    Exchange x = transact(b, {CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0});
+    EXPECT_EQ(x.reply[MSG_CODE], CMD_READJOINT) << hex(x.reply);
+    std::vector<BusFrame> sent = b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 0));
+    ASSERT_EQ(sent.size(), 1u);
+    EXPECT_EQ(sent[0].frame.data[ACT0_SEQ], 1) << "the second attempt";
+    EXPECT_GT(sent[0].cycle, noise_end);
+    EXPECT_GE(x.latency(), kAnswerTcy);
+    EXPECT_EQ(x.latency(), 34731u) << "snapshot";
+    // COMSTAT seen: TXBO, TXBP, TXWARN, EWARN.
+    const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
+    EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_BUSOFF, 0, 0, 0x01, 0x35}));
+    EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x01, 0x00}));
 }

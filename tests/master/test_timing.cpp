@@ -40,7 +40,7 @@ TEST(MasterTiming, RoundTripOfEachCommand) {
     };
     const Case cases[] = {
         {{CMD_TEST, 0, 0, 0, 0, 0}, 5645, 408},
-        {{CMD_READCANSTAT, 0, 0, 0, 0, 0}, 5680, 443},
+        {{CMD_READCANSTAT, 0, 0, 0, 0, 0}, 5677, 440},
         {{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0}, 10391, 913},
         {{CMD_READJOINT, 0, JOINT_VELOCITY, 0, 0, 0}, 10155, 1035},
         {{CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0}, 10391, 913},
