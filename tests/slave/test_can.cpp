@@ -113,7 +113,8 @@ TEST(SlaveCan, ParamPollSetsNothingAndIsAnsweredWithSensorPacket1) {
             continue;
         ASSERT_EQ(master.sensor1().size(), answers + 40);
         for (std::size_t k = answers; k < master.sensor1().size(); ++k)
-            EXPECT_EQ(master.sensor1()[k].seq, static_cast<uint8_t>(5 + k - answers)) << "echoes the poll's"; // 0..4 before
+            // Sequence numbers 0..4 went before the polls.
+            EXPECT_EQ(master.sensor1()[k].seq, static_cast<uint8_t>(5 + k - answers)) << "echoes the poll's";
         EXPECT_EQ(master.unexpected_frames(), 0);
     }
     for (int i = 0; i < 3; ++i) {
