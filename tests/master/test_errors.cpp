@@ -1,0 +1,222 @@
+// The master's error replies: a command cut short by an inter-byte gap, a
+// far end at the wrong baud (framing errors), a unit that does not answer
+// (MESSAGE_CANERROR after CAN_TRIES attempts of CAN_ANSWER_MS), and
+// READCANSTAT's read-and-clear of the master's CAN error state.
+#include "exchange.h"
+
+#include "can/faults.h"
+
+using namespace pic18;
+using namespace pic18::test;
+
+namespace {
+
+constexpr uint64_t kGapTcy = RX_GAP_MS * kTcyPerMs;        // 500 000
+constexpr uint64_t kAnswerTcy = CAN_ANSWER_MS * kTcyPerMs; // 20 000
+// The receiver takes a word at its stop bit's third sample, 9 9/16 bits
+// after the start edge (decisions U4): 842 Tcy, 38 before the stop bit ends.
+constexpr uint64_t kRcifBeforeEnd = kByteTcy - 842;
+
+// Unit `unit` off the bus from cycle `from` (to `to`, if not 0).
+std::string disconnect(MasterBench &b, int unit, uint64_t from, uint64_t to = 0) {
+    std::string spec = "disconnect:node=" + std::to_string(MasterBench::unit_node(unit)) +
+                       ":from=" + std::to_string(b.master().can().to_ns(from)) + "ns";
+    if (to)
+        spec += ":to=" + std::to_string(b.master().can().to_ns(to)) + "ns";
+    return spec;
+}
+
+} // namespace
+
+// Three bytes, then silence: RX_GAP_MS after the third the master answers
+// MESSAGE_RXERROR with the bytes it got and zeros; the next command is
+// received whole.
+TEST(MasterErrors, CommandCutShortGetsTheReceptionErrorAfterTheGap) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    uint64_t end = b.send(std::vector<uint8_t>{CMD_APPLYJOINT, 2, APPLY_DURATION});
+    ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 2 * kFrameTcy));
+    EXPECT_EQ(b.reply(0), (Message{MESSAGE_RXERROR, 2, APPLY_DURATION, 0, 0, 0})) << hex(b.reply(0));
+    // The timer starts at the third byte's RCIF at the earliest; then the
+    // six bytes of the reply.  Above that: the ISR's code at both ends, a
+    // regression snapshot.
+    uint64_t latency = b.reply_end(0) - end;
+    EXPECT_GE(latency, kGapTcy + kFrameTcy - kRcifBeforeEnd);
+    EXPECT_EQ(latency, 505711u) << "snapshot";
+    EXPECT_TRUE(b.frames().empty());
+    Exchange x = transact(b, {CMD_TEST, 0, 0, 0, 0, 0});
+    EXPECT_EQ(x.reply, (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5})) << hex(x.reply);
+}
+
+// A gap just short of RX_GAP_MS between two bytes does not cut the command.
+TEST(MasterErrors, GapShorterThanTheTimeoutKeepsTheCommand) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    uint64_t first = b.send(std::vector<uint8_t>{CMD_TEST, 0, 0});
+    // The timer restarted at the third byte's RCIF (first - 38 + its ISR):
+    // the rest of the command comes 1 ms before it would run out.
+    b.run_until(first + kGapTcy - kTcyPerMs);
+    ASSERT_TRUE(b.received().empty());
+    uint64_t end = b.send(std::vector<uint8_t>{0, 0, 0});
+    ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + 2 * kFrameTcy));
+    EXPECT_EQ(b.reply(0), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5})) << hex(b.reply(0));
+}
+
+// The host's 115 200 Bd against the master's 113 636 (-1.36 %): every bit
+// is sampled within the UART's tolerance, both ways (decisions L1).
+TEST(MasterErrors, HostAt115200BdTalksToTheMaster) {
+    MasterBench b({.units = 1, .pc_baud = SERIAL_HOST_BAUD});
+    Exchange x = transact(b, {CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0});
+    EXPECT_EQ(x.reply[MSG_CODE], CMD_READJOINT) << hex(x.reply);
+    EXPECT_EQ(b.master().usart().stats().framing_errors, 0u);
+    for (const SerialWord &w : b.received())
+        EXPECT_FALSE(w.framing_error);
+}
+
+// A PC at half the rate: the master's receiver finds stop bits at 0
+// (FERR) and answers MESSAGE_RXERROR, which a receiver at the master's
+// own rate reads on RC6; nothing goes on the bus.
+TEST(MasterErrors, FarEndAtAWrongBaudIsAReceptionError) {
+    MasterBench b({.units = 1, .pc_baud = 57600});
+    EdgeRecorder tx(b.master().pin("RC6"), "RC6");
+    b.run_until(kStartCycle);
+    uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
+    b.run_until(end + kGapTcy + 2 * kFrameTcy);
+    EXPECT_GT(b.master().usart().stats().framing_errors, 0u);
+    std::vector<uint8_t> replies = decode_uart(tx, SERIAL_BIT_TCY);
+    ASSERT_GE(replies.size(), static_cast<std::size_t>(SERIAL_FRAME_BYTES));
+    EXPECT_EQ(replies.size() % SERIAL_FRAME_BYTES, 0u);
+    for (std::size_t k = 0; k < replies.size(); k += SERIAL_FRAME_BYTES)
+        EXPECT_EQ(replies[k], MESSAGE_RXERROR) << "reply " << k / SERIAL_FRAME_BYTES;
+    EXPECT_TRUE(b.frames().empty());
+}
+
+// A unit cut off the bus: no node acknowledges the master's frame, which
+// its module repeats until the attempt's CAN_ANSWER_MS run out; after
+// CAN_TRIES attempts MESSAGE_CANERROR.  The unanswered frames took the
+// master's TEC to error-passive (16 ACK errors of 8; passive ACK errors
+// count no more).
+TEST(MasterErrors, UnitOffTheBusGetsTheCanErrorAfterTheRetries) {
+    MasterBench b;
+    b.bus().add_fault(can::parse_fault(disconnect(b, 0, 0)));
+    Message m{CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0};
+    Exchange x = transact(b, m);
+    EXPECT_EQ(x.reply, with_code(m, MESSAGE_CANERROR)) << hex(x.reply);
+    // Three attempts of 20 000 Tcy, then the reply's six bytes; above that
+    // the ISR's code for the command, each retry and the reply, a snapshot.
+    EXPECT_GE(x.latency(), CAN_TRIES * kAnswerTcy + kFrameTcy);
+    EXPECT_EQ(x.latency(), 66791u) << "snapshot";
+    EXPECT_EQ(b.master().can().counters().tec, 128);
+    EXPECT_TRUE(b.frames().empty());
+    // Nothing is left pending: the bus is quiet after the reply.
+    uint64_t errors = b.master().can().stats().errors;
+    b.run_until(b.now() + 5 * kTcyPerMs);
+    EXPECT_EQ(b.master().can().stats().errors, errors);
+}
+
+// With another unit on the bus the frames are acknowledged, so each
+// attempt is one frame: three, CAN_ANSWER_MS apart plus the retry's code,
+// each with the next sequence number; the master's counters stay at 0.
+TEST(MasterErrors, UnansweredButAcknowledgedRequestIsSentThreeTimes) {
+    MasterBench b({.units = 2});
+    b.bus().add_fault(can::parse_fault(disconnect(b, 1, 0)));
+    Message m{CMD_APPLYJOINT, 1, APPLY_POSITION, 10, 20, 30};
+    Exchange x = transact(b, m);
+    EXPECT_EQ(x.reply, with_code(m, MESSAGE_CANERROR)) << hex(x.reply);
+    std::vector<BusFrame> tries = b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 1));
+    ASSERT_EQ(tries.size(), static_cast<std::size_t>(CAN_TRIES));
+    for (std::size_t k = 0; k < tries.size(); ++k) {
+        EXPECT_EQ(tries[k].frame.data[ACT0_SEQ], k);
+        EXPECT_EQ(tries[k].frame.data[ACT0_POS(2)], 30);
+        if (k > 0) {
+            EXPECT_GE(tries[k].cycle - tries[k - 1].cycle, kAnswerTcy);
+            EXPECT_EQ(tries[k].cycle - tries[k - 1].cycle, 20230u) << "snapshot";
+        }
+    }
+    EXPECT_EQ(b.master().can().counters().tec, 0);
+    Exchange s = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
+    EXPECT_EQ(s.reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x00, 0x00})) << hex(s.reply);
+}
+
+// READCANSTAT reads and clears: the state it reports is the worst since
+// the last READCANSTAT, its counters the present ones.  The master goes
+// error-passive against a unit off the bus; back on, successful frames
+// take TEC down by 1 each; the next READCANSTAT still says passive (what
+// happened since the last), the one after it active.
+TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    uint64_t back = kStartCycle + CAN_TRIES * kAnswerTcy + 2 * kFrameTcy;
+    b.bus().add_fault(can::parse_fault(disconnect(b, 0, 0, back)));
+    ASSERT_EQ(transact(b, {CMD_READJOINT, 0, 0, 0, 0, 0}).reply[MSG_CODE], MESSAGE_CANERROR);
+    b.run_until(back);
+    int polls = 0;
+    while (b.master().can().counters().tec >= 128 && polls < 20) {
+        ASSERT_EQ(transact(b, {CMD_READJOINT, 0, 0, 0, 0, 0}).reply[MSG_CODE], CMD_READJOINT);
+        ++polls;
+    }
+    EXPECT_EQ(polls, 1) << "TEC 128 - 1";
+    const uint8_t tec = static_cast<uint8_t>(b.master().can().counters().tec);
+    // TEC above 95 is the warning level (COMSTAT TXWARN, EWARN); 128 was
+    // error-passive (TXBP).
+    constexpr uint8_t kWarn = 0x04 | 0x01, kTxbp = 0x10;
+    Exchange first = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
+    EXPECT_EQ(first.reply, (Message{CMD_READCANSTAT, CAN_STATE_PASSIVE, tec, 0, 0x01, kTxbp | kWarn}))
+        << hex(first.reply);
+    Exchange second = transact(b, {CMD_READCANSTAT, 0, 0, 0, 0, 0});
+    EXPECT_EQ(second.reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, tec, 0, 0x01, kWarn})) << hex(second.reply);
+}
+
+// An ISR 3 000 Tcy slower (variant ISR_EXTRA_TCY): the pass that takes a
+// command's first byte is still running when its fourth completes, with
+// the second and third in the FIFO, so the fourth overruns (OERR).  The
+// master reports the command with MESSAGE_RXERROR, and toggling CREN
+// restarted the receiver: a command sent slowly, a byte every 3 ms (one
+// byte per pass), is then answered.
+TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
+    MasterBench b({.units = 1, .pc_baud = 0,
+                   .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
+    b.run_until(kStartCycle);
+    uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
+    ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 4 * kFrameTcy));
+    EXPECT_GE(b.master().usart().stats().overruns, 1u);
+    EXPECT_EQ(b.reply(0)[MSG_CODE], MESSAGE_RXERROR) << hex(b.reply(0));
+    b.run_until(b.now() + kGapTcy + kTcyPerMs); // any rest of the broken command cut short
+    std::size_t before = b.received().size() / SERIAL_FRAME_BYTES * SERIAL_FRAME_BYTES;
+    uint64_t overruns = b.master().usart().stats().overruns;
+    for (uint8_t byte : Message{CMD_TEST, 0, 0, 0, 0, 0}) {
+        b.send(std::vector<uint8_t>{byte});
+        b.run_until(b.now() + 3 * kTcyPerMs);
+    }
+    ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + 4 * kFrameTcy));
+    EXPECT_EQ(b.reply(before / SERIAL_FRAME_BYTES), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5}));
+    EXPECT_EQ(b.master().usart().stats().overruns, overruns);
+}
+
+// Noise on the master's transceiver for 3 ms from the request (every
+// sample flipped with p = 0.1): its own frame fails again and again, the
+// master goes bus-off and its module leaves bus-off by itself once the
+// noise is gone.  The first attempt, aborted at its timeout, never went
+// out; the second (sequence number 1) does once the module is back, and is
+// answered.  READCANSTAT then reports the bus-off it missed, with TEC and
+// REC back at 0, and the one after it a clean state.
+TEST(MasterErrors, BusOffDuringARequestIsReportedOnceTheModuleIsBack) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    const uint64_t noise_end = kStartCycle + 3 * kTcyPerMs;
+    b.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" +
+                                       std::to_string(b.master().can().to_ns(kStartCycle)) + "ns:to=" +
+                                       std::to_string(b.master().can().to_ns(noise_end)) + "ns"));
+    Exchange x = transact(b, {CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0});
+    EXPECT_EQ(x.reply[MSG_CODE], CMD_READJOINT) << hex(x.reply);
+    std::vector<BusFrame> sent = b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 0));
+    ASSERT_EQ(sent.size(), 1u);
+    EXPECT_EQ(sent[0].frame.data[ACT0_SEQ], 1) << "the second attempt";
+    EXPECT_GT(sent[0].cycle, noise_end);
+    EXPECT_GE(x.latency(), kAnswerTcy);
+    EXPECT_EQ(x.latency(), 34731u) << "snapshot";
+    // COMSTAT seen: TXBO, TXBP, TXWARN, EWARN.
+    const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
+    EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_BUSOFF, 0, 0, 0x01, 0x35}));
+    EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x01, 0x00}));
+}
