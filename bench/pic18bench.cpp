@@ -18,14 +18,15 @@ using namespace pic18;
 namespace {
 
 struct Workload {
-    const char *name;      // as bench/gpsim/run-gpsim.sh calls it
-    const char *firmware;  // file name in FIRMWARE_DIR
+    const char *name;     // as bench/gpsim/run-gpsim.sh calls it
+    const char *firmware; // file name in FIRMWARE_DIR
     bool spin_ff;
 };
 
 double pic18sim_rate(const Workload &w, uint64_t cycles, uint64_t &isr_count) {
     System sys;
-    Mcu &m = sys.add(McuConfig{"mcu0", 40e6, w.spin_ff}, FirmwareImage::load(std::string(FIRMWARE_DIR) + "/" + w.firmware));
+    Mcu &m =
+        sys.add(McuConfig{"mcu0", 40e6, w.spin_ff}, FirmwareImage::load(std::string(FIRMWARE_DIR) + "/" + w.firmware));
     auto t0 = std::chrono::steady_clock::now();
     sys.run_until(cycles);
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

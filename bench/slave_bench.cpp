@@ -9,8 +9,8 @@
 // (RB0 high) under each controller.  Each speed figure is the fastest of
 // five runs.  Not a test: wall-clock figures vary
 // with the machine; the work per period is simulated time.
-#include "io/recorder.h"
 #include "boards/slave_rig.h"
+#include "io/recorder.h"
 
 #include "protocol.h"
 #include "slave_pins.h"
@@ -40,9 +40,7 @@ double timed(SlaveRig &rig, double ms) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void calibrate(SlaveRig &rig, uint8_t control) {
-    rig.master().actuate(rig.now(), 0, kOn | control, {0, 0, 0});
-}
+void calibrate(SlaveRig &rig, uint8_t control) { rig.master().actuate(rig.now(), 0, kOn | control, {0, 0, 0}); }
 
 void pid_on(SlaveRig &rig) {
     rig.master().set_param(rig.now(), 0, PARAM_KP, {8, 8, 8});
@@ -70,8 +68,8 @@ Phases speed(bool spin_ff) {
 
 void print_rate(const char *phase, bool spin_ff, double sim_ms, double wall, uint64_t skipped) {
     double cycles = sim_ms * 10000; // 40 MHz
-    std::printf("%-22s %-8s %8.2f %12.3e %14.3e %10.1f %9.1f%%\n", phase, spin_ff ? "on" : "off", sim_ms / 1000,
-                wall, cycles / wall, sim_ms / 1000 / wall, 100.0 * static_cast<double>(skipped) / cycles);
+    std::printf("%-22s %-8s %8.2f %12.3e %14.3e %10.1f %9.1f%%\n", phase, spin_ff ? "on" : "off", sim_ms / 1000, wall,
+                cycles / wall, sim_ms / 1000 / wall, 100.0 * static_cast<double>(skipped) / cycles);
 }
 
 // The fastest of `runs` runs of each phase (the others carry the machine's noise).
@@ -117,8 +115,8 @@ void work_per_period(const char *name, uint8_t control) {
 
 int main() {
     std::printf("one slave, its servos, leg and CAN bus at 40 MHz (10 M Tcy per simulated second)\n");
-    std::printf("%-22s %-8s %8s %12s %14s %10s %10s\n", "phase", "spin-ff", "sim s", "wall s", "cycles/s",
-                "real-time", "skipped");
+    std::printf("%-22s %-8s %8s %12s %14s %10s %10s\n", "phase", "spin-ff", "sim s", "wall s", "cycles/s", "real-time",
+                "skipped");
     for (bool ff : {true, false})
         report_speed(ff, 5);
     std::printf("\nmain loop work per 20 ms period (RB0 high, Tcy; includes the ISRs that fall inside)\n");

@@ -19,7 +19,7 @@ namespace pic18 {
 struct SensorPacket0 {
     uint64_t cycle; // end of the frame, in the rig's instruction cycles
     int scu;
-    uint8_t state;  // STATE_* bits
+    uint8_t state; // STATE_* bits
     std::array<int, 3> position_deg;
     std::array<int, 3> current; // 0..100
     uint8_t seq;

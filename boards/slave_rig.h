@@ -25,10 +25,10 @@ struct SlaveRigConfig {
     bool spin_fast_forward = true;
     // Presets from plant/servos.conf (SERVO_PRESETS_FILE): hip, knee, third.
     std::array<std::string, 3> servos{"HS-645MG", "HS-645MG", "HS-311"};
-    std::string presets_file;      // empty: the project's plant/servos.conf
-    bool leg = true;               // false: three unloaded servos
+    std::string presets_file; // empty: the project's plant/servos.conf
+    bool leg = true;          // false: three unloaded servos
     AnalogMuxSpec mux{};
-    uint64_t can_bit_ns = 1000;    // 1 Mbit/s
+    uint64_t can_bit_ns = 1000;                 // 1 Mbit/s
     std::array<double, 3> initial_deg{0, 0, 0}; // servo angles at power-on
 };
 

@@ -5,9 +5,9 @@
 // the System the unit's rig runs.
 #pragma once
 
+#include "mcu/mcu.h"
 #include "plant/analog_mux.h"
 #include "plant/leg.h"
-#include "mcu/mcu.h"
 #include "plant/servo.h"
 
 #include <array>

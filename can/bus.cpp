@@ -296,7 +296,8 @@ uint64_t Bus::quiet_until() const {
         if (uint64_t need = n.recessive_needed())
             t = std::min(t, s0 + (need - 1) * n.bit_ns());
         else if (n.wants())
-            t = std::min(t, n.wake_at() <= s0 ? s0 : s0 + (n.wake_at() - s0 + n.bit_ns() - 1) / n.bit_ns() * n.bit_ns());
+            t = std::min(t,
+                         n.wake_at() <= s0 ? s0 : s0 + (n.wake_at() - s0 + n.bit_ns() - 1) / n.bit_ns() * n.bit_ns());
     }
     return t;
 }

@@ -14,11 +14,11 @@ public:
         None,
         StuffError,
         FormError,
-        CrcError,   // reported at the ACK delimiter: the flag follows it
-        CrcDelim,   // the CRC delimiter was fine: the ACK slot is next
+        CrcError, // reported at the ACK delimiter: the flag follows it
+        CrcDelim, // the CRC delimiter was fine: the ACK slot is next
         AckSlot,
-        Valid,      // the 6th EOF bit: the frame is valid for a receiver
-        End,        // the 7th EOF bit: the frame is valid for its transmitter
+        Valid, // the 6th EOF bit: the frame is valid for a receiver
+        End,   // the 7th EOF bit: the frame is valid for its transmitter
     };
 
     // Begins a frame whose SOF (dominant) is the next bit pushed.

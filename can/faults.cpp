@@ -116,8 +116,8 @@ Fault bitflip(const Reader &r) {
             fail(r.spec, "seed=, from= and to= go with p=, not t=");
         return BitFlipAt{r.time("t"), r.node_or_all()};
     }
-    BitFlipRate f{probability_threshold(r.spec, r.need("p")), r.number("seed"), r.node_or_all(),
-                  r.time_or("from", 0), r.time_or("to", kForever)};
+    BitFlipRate f{probability_threshold(r.spec, r.need("p")), r.number("seed"), r.node_or_all(), r.time_or("from", 0),
+                  r.time_or("to", kForever)};
     r.span(f.from, f.to);
     return f;
 }

@@ -27,9 +27,9 @@ void validate(const Frame &f);
 enum class Field : uint8_t { Sof, Arbitration, Control, Data, Crc, CrcDelim, AckSlot, AckDelim, Eof };
 
 struct Bit {
-    bool level;    // true = recessive (1), false = dominant (0)
+    bool level; // true = recessive (1), false = dominant (0)
     Field field;
-    bool stuff;    // a stuff bit the transmitter inserted
+    bool stuff; // a stuff bit the transmitter inserted
 };
 
 // CRC-15 (polynomial 0x4599, initial value 0) over the given bits.

@@ -85,8 +85,8 @@ void AnalogRecorder::add(uint64_t cycle, double volts) {
 void AnalogRecorder::discard_before(uint64_t cycle) {
     if (late_)
         recorded_late(label_, "a sample", *late_, cut_);
-    auto first_kept = std::find_if(samples_.begin(), samples_.end(),
-                                   [cycle](const AnalogSample &s) { return s.cycle >= cycle; });
+    auto first_kept =
+        std::find_if(samples_.begin(), samples_.end(), [cycle](const AnalogSample &s) { return s.cycle >= cycle; });
     if (first_kept != samples_.begin())
         samples_.erase(samples_.begin(), first_kept - 1);
     cut_ = std::max(cut_, cycle);

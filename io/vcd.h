@@ -41,20 +41,20 @@ namespace pic18 {
 
 class VcdWriter {
 public:
-    static constexpr int X = -1;  // unknown wire value, written as 'x'
+    static constexpr int X = -1; // unknown wire value, written as 'x'
 
     // timescale_ps: 1, 10 or 100 times ps, ns, us, ms or s (100000 = "100 ns", one Tcy at
     // 40 MHz); any other value is invalid_argument.
-    VcdWriter(std::ostream& out, uint64_t timescale_ps, uint64_t start_time = 0);
+    VcdWriter(std::ostream &out, uint64_t timescale_ps, uint64_t start_time = 0);
     ~VcdWriter();
-    VcdWriter(const VcdWriter&) = delete;
-    VcdWriter& operator=(const VcdWriter&) = delete;
+    VcdWriter(const VcdWriter &) = delete;
+    VcdWriter &operator=(const VcdWriter &) = delete;
 
     // Return the variable's handle for change()/change_real().
-    int add_wire(std::string_view name, int initial = X);  // initial: 0, 1 or X
+    int add_wire(std::string_view name, int initial = X); // initial: 0, 1 or X
     int add_real(std::string_view name, double initial = 0.0);
 
-    void change(uint64_t time, int var, int value);  // value: 0, 1 or X
+    void change(uint64_t time, int var, int value); // value: 0, 1 or X
     void change_real(uint64_t time, int var, double value);
     void finish(uint64_t end_time);
 
@@ -74,17 +74,17 @@ private:
     void flush();
     void write_changes();
     void write_header();
-    void write_value(Var& v);
+    void write_value(Var &v);
 
-    std::ostream& out_;
+    std::ostream &out_;
     std::string timescale_;
     std::vector<Var> vars_;
-    std::vector<int> touched_;  // vars changed at time_, in order of first change
+    std::vector<int> touched_; // vars changed at time_, in order of first change
     uint64_t time_ = 0;
-    uint64_t last_stamp_ = 0;  // time of the last "#time" written
-    bool started_ = false;     // a change or finish() was called: no more variables
+    uint64_t last_stamp_ = 0; // time of the last "#time" written
+    bool started_ = false;    // a change or finish() was called: no more variables
     bool header_written_ = false;
     bool finished_ = false;
 };
 
-}  // namespace pic18
+} // namespace pic18

@@ -23,8 +23,8 @@ public:
 
     struct Drive {
         double volts = 0;
-        Wave wave;            // set: the voltage is wave(cycle) instead of volts
-        double ohms = kOpen;  // source resistance
+        Wave wave;           // set: the voltage is wave(cycle) instead of volts
+        double ohms = kOpen; // source resistance
         double at(uint64_t cycle) const { return wave ? wave(cycle) : volts; }
         bool open() const { return ohms == kOpen; }
     };

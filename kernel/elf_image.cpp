@@ -72,7 +72,8 @@ void ElfImage::read_sections() {
     auto h = read_struct<Elf64_Ehdr>(bytes_, 0);
     for (unsigned i = 0; i < h.e_shnum; ++i) {
         auto s = read_struct<Elf64_Shdr>(bytes_, h.e_shoff + i * sizeof(Elf64_Shdr));
-        bool in_file = s.sh_type == SHT_NOBITS || (s.sh_offset <= bytes_.size() && s.sh_size <= bytes_.size() - s.sh_offset);
+        bool in_file =
+            s.sh_type == SHT_NOBITS || (s.sh_offset <= bytes_.size() && s.sh_size <= bytes_.size() - s.sh_offset);
         if (!in_file)
             fail("truncated or damaged: section " + std::to_string(i) + " lies past the end of the file");
         sections_.push_back({s.sh_type, s.sh_offset, s.sh_size, s.sh_entsize, s.sh_link});
@@ -109,7 +110,8 @@ std::optional<std::vector<char>> ElfImage::dynamic_object(const std::string &nam
         if (s.name != name || !s.defined || s.size < size)
             continue;
         if (std::optional<uint64_t> at = file_offset(s.value, size))
-            return std::vector<char>(bytes_.begin() + static_cast<long>(*at), bytes_.begin() + static_cast<long>(*at + size));
+            return std::vector<char>(bytes_.begin() + static_cast<long>(*at),
+                                     bytes_.begin() + static_cast<long>(*at + size));
     }
     return std::nullopt;
 }

@@ -78,7 +78,8 @@ std::string describe(int signo, int code, uintptr_t address, bool stack_overflow
     case SIGSEGV:
         if (address < 4096)
             return std::string("null pointer access (address ") + hex + ")";
-        return std::string(code == SEGV_ACCERR ? "access to protected memory at " : "access to unmapped memory at ") + hex;
+        return std::string(code == SEGV_ACCERR ? "access to protected memory at " : "access to unmapped memory at ") +
+               hex;
     case SIGBUS: return std::string("bus error at ") + hex;
     case SIGFPE:
         if (code == FPE_INTDIV)

@@ -37,7 +37,7 @@ struct SfrStore {
     uint8_t keep = 0xFF; // read-only bits
     uint8_t rw = 0;
     uint8_t w1c = 0;
-    uint8_t clears = 0;  // clear-only and write-1-to-clear bits
+    uint8_t clears = 0; // clear-only and write-1-to-clear bits
 
     constexpr SfrStore() = default;
     constexpr explicit SfrStore(SfrBits b)
@@ -72,11 +72,11 @@ using SfrWriteFn = void (*)(void *owner, uint16_t addr, uint8_t old_value, uint8
 // stored and write reacts to it.
 struct SfrSpec {
     uint16_t addr;
-    uint8_t reset;              // power-on value
-    SfrBits bits;               // what a firmware write does to each bit
-    SfrReadFn read = nullptr;   // null: the stored value
-    SfrWriteFn write = nullptr; // called after the store
-    bool stable = true;         // false: the value moves between events, or reading has a side effect
+    uint8_t reset;                     // power-on value
+    SfrBits bits;                      // what a firmware write does to each bit
+    SfrReadFn read = nullptr;          // null: the stored value
+    SfrWriteFn write = nullptr;        // called after the store
+    bool stable = true;                // false: the value moves between events, or reading has a side effect
     SfrPreWriteFn pre_write = nullptr; // called before the store
 };
 

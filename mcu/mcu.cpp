@@ -24,12 +24,9 @@ std::unique_ptr<FirmwareInstance> instance_of(const std::shared_ptr<const Firmwa
 Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
     : config_(std::move(config)), tcy_ps_(tcy_ps_for(config_.fosc_hz)), firmware_(instance_of(firmware)),
       core_(clock_of(firmware_.get(), &own_clock_)), irq_(core_, bus_), ports_(core_, bus_),
-      timer0_(core_, bus_, irq_, ports_.pin("RA4")),
-      timer1_(core_, bus_, irq_, ports_.pin("RC0"), ports_.pin("RC1")),
-      timer2_(core_, bus_, irq_),
-      adc_(core_, bus_, irq_, ports_.port('A'), tcy_ps_),
-      usart_(core_, bus_, irq_, ports_.pin("RC6"), ports_.pin("RC7")),
-      can_(core_, bus_, irq_, tcy_ps_) {
+      timer0_(core_, bus_, irq_, ports_.pin("RA4")), timer1_(core_, bus_, irq_, ports_.pin("RC0"), ports_.pin("RC1")),
+      timer2_(core_, bus_, irq_), adc_(core_, bus_, irq_, ports_.port('A'), tcy_ps_),
+      usart_(core_, bus_, irq_, ports_.pin("RC6"), ports_.pin("RC7")), can_(core_, bus_, irq_, tcy_ps_) {
     if (!firmware_)
         return;
     *firmware_->clock() = pic18_clock{0, 0};

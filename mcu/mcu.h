@@ -2,14 +2,14 @@
 // USART and CAN module, and the firmware instance running on its own fiber.
 #pragma once
 
-#include "periph/adc.h"
-#include "periph/can_module.h"
 #include "kernel/core.h"
 #include "kernel/fiber.h"
 #include "kernel/firmware.h"
+#include "kernel/sfr_bus.h"
+#include "periph/adc.h"
+#include "periph/can_module.h"
 #include "periph/interrupts.h"
 #include "periph/ports.h"
-#include "kernel/sfr_bus.h"
 #include "periph/timer0.h"
 #include "periph/timer1.h"
 #include "periph/timer2.h"

@@ -20,10 +20,22 @@ uint8_t porta_bits(uint8_t analog) { return static_cast<uint8_t>((analog & 0x0F)
 
 // PCFG3:0, fact sheet 5.3 (docs/decisions.md A7); the F258 has AN0..AN4.
 const std::array<Adc::Pcfg, 16> Adc::kPcfg = {{
-    {0x1F, false, false}, {0x1F, true, false}, {0x1F, false, false}, {0x1F, true, false},
-    {0x0B, false, false}, {0x0B, true, false}, {0x00, false, false}, {0x00, false, false},
-    {0x1F, true, true},   {0x1F, false, false}, {0x1F, true, false},  {0x1F, true, true},
-    {0x1F, true, true},   {0x0F, true, true},   {0x01, false, false}, {0x0D, true, true},
+    {0x1F, false, false},
+    {0x1F, true, false},
+    {0x1F, false, false},
+    {0x1F, true, false},
+    {0x0B, false, false},
+    {0x0B, true, false},
+    {0x00, false, false},
+    {0x00, false, false},
+    {0x1F, true, true},
+    {0x1F, false, false},
+    {0x1F, true, false},
+    {0x1F, true, true},
+    {0x1F, true, true},
+    {0x0F, true, true},
+    {0x01, false, false},
+    {0x0D, true, true},
 }};
 
 Adc::Adc(Core &core, SfrBus &bus, InterruptController &irq, Port &porta, uint64_t tcy_ps)
@@ -31,12 +43,15 @@ Adc::Adc(Core &core, SfrBus &bus, InterruptController &irq, Port &porta, uint64_
     // ADCON0 bit 1 and ADCON1 bits 5:4 are unimplemented; ADRES is unknown
     // after power-on and reads 0 here.
     bus_.define(this, {
-        {.addr = sfr::ADCON0, .reset = 0x00, .bits = rw(0xFD), .write = wr<&Adc::write_adcon0>,
-         .pre_write = pre<&Adc::before_adcon0>},
-        {sfr::ADCON1, 0x00, rw(0xCF), nullptr, wr<&Adc::write_adcon1>},
-        {sfr::ADRESL, 0x00, rw(0xFF)},
-        {sfr::ADRESH, 0x00, rw(0xFF)},
-    });
+                          {.addr = sfr::ADCON0,
+                           .reset = 0x00,
+                           .bits = rw(0xFD),
+                           .write = wr<&Adc::write_adcon0>,
+                           .pre_write = pre<&Adc::before_adcon0>},
+                          {sfr::ADCON1, 0x00, rw(0xCF), nullptr, wr<&Adc::write_adcon1>},
+                          {sfr::ADRESL, 0x00, rw(0xFF)},
+                          {sfr::ADRESH, 0x00, rw(0xFF)},
+                      });
     for (int ch = 0; ch < kChannels; ++ch)
         an(ch).listen([this, ch](uint64_t cycle) { on_net(ch, cycle); });
     porta_.set_analog_mask(porta_bits(pcfg().analog));

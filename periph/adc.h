@@ -15,9 +15,9 @@
 
 #include "kernel/analog.h"
 #include "kernel/core.h"
+#include "kernel/sfr_bus.h"
 #include "periph/interrupts.h"
 #include "periph/ports.h"
-#include "kernel/sfr_bus.h"
 
 #include <array>
 
@@ -27,11 +27,11 @@ class Adc {
 public:
     static constexpr int kChannels = 5;
     static constexpr unsigned kTadPerConversion = 12;
-    static constexpr uint64_t kMinTadPs = 1'600'000;  // electrical spec minimum TAD
-    static constexpr uint64_t kRcTadPs = 4'000'000;   // internal A/D RC oscillator, typical
-    static constexpr double kCHold = 120e-12;         // fact sheet 5.2
+    static constexpr uint64_t kMinTadPs = 1'600'000; // electrical spec minimum TAD
+    static constexpr uint64_t kRcTadPs = 4'000'000;  // internal A/D RC oscillator, typical
+    static constexpr double kCHold = 120e-12;        // fact sheet 5.2
     static constexpr double kRic = 1e3;
-    static constexpr double kRss = 7e3;               // at VDD = 5 V
+    static constexpr double kRss = 7e3; // at VDD = 5 V
     // A function-of-time input is taken as linear where it is this close (V).
     static constexpr double kRampTolerance = 1e-6;
 
@@ -55,7 +55,7 @@ public:
 
 private:
     struct Pcfg {
-        uint8_t analog;      // bit n set: ANn analog
+        uint8_t analog; // bit n set: ANn analog
         bool vref_plus_an3;
         bool vref_minus_an2;
     };
@@ -85,9 +85,9 @@ private:
                                            AnalogNet("AN4")};
     Event done_;
     double vdd_ = 5.0, vss_ = 0.0;
-    double v_hold_ = 0.0;     // CHOLD's voltage as of settled_at_ (0 V at power-on)
+    double v_hold_ = 0.0; // CHOLD's voltage as of settled_at_ (0 V at power-on)
     uint64_t settled_at_ = 0;
-    uint16_t result_ = 0;     // the conversion in progress
+    uint16_t result_ = 0; // the conversion in progress
     uint64_t tad_too_short_ = 0;
     uint64_t conversions_ = 0;
 };

@@ -43,8 +43,7 @@ struct Id {
 
 Id id_of(const uint8_t *r) {
     return Id{static_cast<uint32_t>(r[0]) << 3 | r[1] >> 5,
-              static_cast<uint32_t>(r[1] & 3) << 16 | static_cast<uint32_t>(r[2]) << 8 | r[3],
-              (r[1] & kExide) != 0};
+              static_cast<uint32_t>(r[1] & 3) << 16 | static_cast<uint32_t>(r[2]) << 8 | r[3], (r[1] & kExide) != 0};
 }
 
 uint64_t field(uint8_t reg, unsigned pos, unsigned width) { return (reg >> pos) & ((1u << width) - 1); }
@@ -59,20 +58,20 @@ CanModule::CanModule(Core &core, SfrBus &bus, InterruptController &irq, uint64_t
     // error bits follow the counters (decisions M3, M11, M12).
     constexpr SfrPreWriteFn config_only = pre<&CanModule::config_only>;
     bus_.define(this, {
-        {sfr::CANCON, 0x80, rw(0xFE), nullptr, wr<&CanModule::write_cancon>},
-        {sfr::CANSTAT, 0x80, read_only, rd<&CanModule::read_canstat>},
-        {.addr = sfr::BRGCON1, .reset = 0x00, .bits = rw(0xFF), .pre_write = config_only},
-        {.addr = sfr::BRGCON2, .reset = 0x00, .bits = rw(0xFF), .pre_write = config_only},
-        {.addr = sfr::BRGCON3, .reset = 0x00, .bits = rw(0x47), .pre_write = config_only},
-        {sfr::CIOCON, 0x00, rw(0x30)},
-        {sfr::COMSTAT, 0x00, clear_only(1u << b::COMSTAT::RXB0OVFL | 1u << b::COMSTAT::RXB1OVFL)},
-        {sfr::RXERRCNT, 0x00, read_only, rd<&CanModule::read_rec>},
-        {sfr::TXERRCNT, 0x00, read_only, rd<&CanModule::read_tec>},
-        {sfr::CANSTATRO1, 0x80, read_only, rd<&CanModule::read_canstat>},
-        {sfr::CANSTATRO2, 0x80, read_only, rd<&CanModule::read_canstat>},
-        {sfr::CANSTATRO3, 0x80, read_only, rd<&CanModule::read_canstat>},
-        {sfr::CANSTATRO4, 0x80, read_only, rd<&CanModule::read_canstat>},
-    });
+                          {sfr::CANCON, 0x80, rw(0xFE), nullptr, wr<&CanModule::write_cancon>},
+                          {sfr::CANSTAT, 0x80, read_only, rd<&CanModule::read_canstat>},
+                          {.addr = sfr::BRGCON1, .reset = 0x00, .bits = rw(0xFF), .pre_write = config_only},
+                          {.addr = sfr::BRGCON2, .reset = 0x00, .bits = rw(0xFF), .pre_write = config_only},
+                          {.addr = sfr::BRGCON3, .reset = 0x00, .bits = rw(0x47), .pre_write = config_only},
+                          {sfr::CIOCON, 0x00, rw(0x30)},
+                          {sfr::COMSTAT, 0x00, clear_only(1u << b::COMSTAT::RXB0OVFL | 1u << b::COMSTAT::RXB1OVFL)},
+                          {sfr::RXERRCNT, 0x00, read_only, rd<&CanModule::read_rec>},
+                          {sfr::TXERRCNT, 0x00, read_only, rd<&CanModule::read_tec>},
+                          {sfr::CANSTATRO1, 0x80, read_only, rd<&CanModule::read_canstat>},
+                          {sfr::CANSTATRO2, 0x80, read_only, rd<&CanModule::read_canstat>},
+                          {sfr::CANSTATRO3, 0x80, read_only, rd<&CanModule::read_canstat>},
+                          {sfr::CANSTATRO4, 0x80, read_only, rd<&CanModule::read_canstat>},
+                      });
     // RXF0..RXF5 and RXM0/RXM1: 0xF00-0xF1F, SIDH, SIDL, EIDH, EIDL each.
     for (uint16_t a = kFilterBase; a < kMaskBase + 8; ++a)
         bus_.define(this,
@@ -141,9 +140,13 @@ uint8_t CanModule::read_canstat(uint16_t) {
 // in the order error, TXB2, TXB1, TXB0, RXB1, RXB0, wake-up.
 uint8_t CanModule::icode() const {
     uint8_t pending = bus_.get(sfr::PIR3) & bus_.get(sfr::PIE3);
-    static constexpr std::array<std::pair<uint8_t, uint8_t>, 7> kOrder{{
-        {b::PIR3::ERRIF, 1}, {b::PIR3::TXB2IF, 2}, {b::PIR3::TXB1IF, 3}, {b::PIR3::TXB0IF, 4},
-        {b::PIR3::RXB1IF, 5}, {b::PIR3::RXB0IF, 6}, {b::PIR3::WAKIF, 7}}};
+    static constexpr std::array<std::pair<uint8_t, uint8_t>, 7> kOrder{{{b::PIR3::ERRIF, 1},
+                                                                        {b::PIR3::TXB2IF, 2},
+                                                                        {b::PIR3::TXB1IF, 3},
+                                                                        {b::PIR3::TXB0IF, 4},
+                                                                        {b::PIR3::RXB1IF, 5},
+                                                                        {b::PIR3::RXB0IF, 6},
+                                                                        {b::PIR3::WAKIF, 7}}};
     for (auto [bit, code] : kOrder)
         if ((pending >> bit) & 1)
             return code;
@@ -513,9 +516,9 @@ void CanModule::on_state(uint64_t, const can::Counters &c) { set_comstat(c); }
 void CanModule::set_comstat(const can::Counters &c) {
     namespace cs = b::COMSTAT;
     bool txwarn = c.tec > 95, rxwarn = c.rec > 95 && c.rec <= 127;
-    uint8_t bits = static_cast<uint8_t>((rxwarn << cs::RXWARN) | (txwarn << cs::TXWARN) |
-                                        ((txwarn || rxwarn) << cs::EWARN) | ((c.rec > 127) << cs::RXBP) |
-                                        ((c.tec > 127) << cs::TXBP) | ((c.tec > 255) << cs::TXBO));
+    uint8_t bits =
+        static_cast<uint8_t>((rxwarn << cs::RXWARN) | (txwarn << cs::TXWARN) | ((txwarn || rxwarn) << cs::EWARN) |
+                             ((c.rec > 127) << cs::RXBP) | ((c.tec > 127) << cs::TXBP) | ((c.tec > 255) << cs::TXBO));
     uint8_t old = bus_.get(sfr::COMSTAT);
     bus_.set(sfr::COMSTAT, static_cast<uint8_t>((old & ~kErrorBits) | bits));
     if (bits & ~old & kErrorBits)

@@ -20,8 +20,8 @@
 #include "can/bus.h"
 #include "can/controller.h"
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
 
 #include <array>
 #include <optional>

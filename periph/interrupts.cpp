@@ -17,7 +17,7 @@ struct InterruptController::Source {
     uint8_t enable_bit;
     uint16_t priority_reg; // 0: always high priority (INT0)
     uint8_t priority_bit;
-    bool peripheral;       // gated by PEIE in compatibility mode
+    bool peripheral; // gated by PEIE in compatibility mode
 };
 
 // In the order of enum Irq.  Datasheet section "Interrupts", registers 8-1..8-13.
@@ -25,8 +25,10 @@ const std::array<InterruptController::Source, kIrqCount> InterruptController::kS
     {"INT0", sfr::INTCON, b::INTCON::INT0IF, sfr::INTCON, b::INTCON::INT0IE, 0, 0, false},
     {"TMR0", sfr::INTCON, b::INTCON::TMR0IF, sfr::INTCON, b::INTCON::TMR0IE, sfr::INTCON2, b::INTCON2::TMR0IP, false},
     {"RB", sfr::INTCON, b::INTCON::RBIF, sfr::INTCON, b::INTCON::RBIE, sfr::INTCON2, b::INTCON2::RBIP, false},
-    {"INT1", sfr::INTCON3, b::INTCON3::INT1IF, sfr::INTCON3, b::INTCON3::INT1IE, sfr::INTCON3, b::INTCON3::INT1IP, false},
-    {"INT2", sfr::INTCON3, b::INTCON3::INT2IF, sfr::INTCON3, b::INTCON3::INT2IE, sfr::INTCON3, b::INTCON3::INT2IP, false},
+    {"INT1", sfr::INTCON3, b::INTCON3::INT1IF, sfr::INTCON3, b::INTCON3::INT1IE, sfr::INTCON3, b::INTCON3::INT1IP,
+     false},
+    {"INT2", sfr::INTCON3, b::INTCON3::INT2IF, sfr::INTCON3, b::INTCON3::INT2IE, sfr::INTCON3, b::INTCON3::INT2IP,
+     false},
     {"TMR1", sfr::PIR1, b::PIR1::TMR1IF, sfr::PIE1, b::PIE1::TMR1IE, sfr::IPR1, b::IPR1::TMR1IP, true},
     {"TMR2", sfr::PIR1, b::PIR1::TMR2IF, sfr::PIE1, b::PIE1::TMR2IE, sfr::IPR1, b::IPR1::TMR2IP, true},
     {"CCP1", sfr::PIR1, b::PIR1::CCP1IF, sfr::PIE1, b::PIE1::CCP1IE, sfr::IPR1, b::IPR1::CCP1IP, true},
@@ -54,20 +56,20 @@ InterruptController::InterruptController(Core &core, SfrBus &bus) : core_(core),
     // read 0), IPR 0xFF (all high priority), RCON 0x1C
     // (POR: RI, TO, PD set; POR, BOR cleared), the rest 0.
     bus_.define(this, {
-        {sfr::INTCON, 0x00, rw(0xFF), nullptr, w},
-        {sfr::INTCON2, 0xF5, rw(0xF5), nullptr, w},
-        {sfr::INTCON3, 0xC0, rw(0xDB), nullptr, w},
-        {sfr::PIR1, 0x00, rw(0xCF), nullptr, w}, // RCIF, TXIF are read-only status
-        {sfr::PIE1, 0x00, rw(0xFF), nullptr, w},
-        {sfr::IPR1, 0xFF, rw(0xFF), nullptr, w},
-        {sfr::PIR2, 0x00, rw(0x1E), nullptr, w},
-        {sfr::PIE2, 0x00, rw(0x1E), nullptr, w},
-        {sfr::IPR2, 0x1E, rw(0x1E), nullptr, w},
-        {sfr::PIR3, 0x00, rw(0xFF), nullptr, w},
-        {sfr::PIE3, 0x00, rw(0xFF), nullptr, w},
-        {sfr::IPR3, 0xFF, rw(0xFF), nullptr, w},
-        {sfr::RCON, 0x1C, rw(0x93), nullptr, w},
-    });
+                          {sfr::INTCON, 0x00, rw(0xFF), nullptr, w},
+                          {sfr::INTCON2, 0xF5, rw(0xF5), nullptr, w},
+                          {sfr::INTCON3, 0xC0, rw(0xDB), nullptr, w},
+                          {sfr::PIR1, 0x00, rw(0xCF), nullptr, w}, // RCIF, TXIF are read-only status
+                          {sfr::PIE1, 0x00, rw(0xFF), nullptr, w},
+                          {sfr::IPR1, 0xFF, rw(0xFF), nullptr, w},
+                          {sfr::PIR2, 0x00, rw(0x1E), nullptr, w},
+                          {sfr::PIE2, 0x00, rw(0x1E), nullptr, w},
+                          {sfr::IPR2, 0x1E, rw(0x1E), nullptr, w},
+                          {sfr::PIR3, 0x00, rw(0xFF), nullptr, w},
+                          {sfr::PIE3, 0x00, rw(0xFF), nullptr, w},
+                          {sfr::IPR3, 0xFF, rw(0xFF), nullptr, w},
+                          {sfr::RCON, 0x1C, rw(0x93), nullptr, w},
+                      });
     core_.set_interrupt_hook(this);
     build_groups();
 }
@@ -108,7 +110,7 @@ void InterruptController::build_groups() {
                               [&](const Group &x) { return x.flag_reg == s.flag_reg && x.enable_reg == s.enable_reg; });
         if (g == groups_.end())
             g = groups_.insert(groups_.end(), Group{s.flag_reg, s.enable_reg, 0, 0, 0, s.peripheral, enable_shift, 0,
-                                                            bus_.cell(s.flag_reg), bus_.cell(s.enable_reg), nullptr});
+                                                    bus_.cell(s.flag_reg), bus_.cell(s.enable_reg), nullptr});
         if (g->enable_shift != enable_shift || g->peripheral != s.peripheral)
             throw std::logic_error("interrupt sources of one flag register laid out differently");
         uint8_t bit = static_cast<uint8_t>(1u << s.flag_bit);

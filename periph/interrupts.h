@@ -17,10 +17,30 @@
 namespace pic18 {
 
 enum class Irq : uint8_t {
-    INT0, TMR0, RB, INT1, INT2,
-    TMR1, TMR2, CCP1, SSP, TX, RC, AD,
-    TMR3, LVD, BCL, EE,
-    RXB0, RXB1, TXB0, TXB1, TXB2, ERR, WAK, IRX,
+    INT0,
+    TMR0,
+    RB,
+    INT1,
+    INT2,
+    TMR1,
+    TMR2,
+    CCP1,
+    SSP,
+    TX,
+    RC,
+    AD,
+    TMR3,
+    LVD,
+    BCL,
+    EE,
+    RXB0,
+    RXB1,
+    TXB0,
+    TXB1,
+    TXB2,
+    ERR,
+    WAK,
+    IRX,
     Count
 };
 inline constexpr std::size_t kIrqCount = static_cast<std::size_t>(Irq::Count);

@@ -13,10 +13,10 @@ Port::Port(Core &core, SfrBus &bus, char letter, uint16_t port_addr, uint16_t la
         pins_.emplace_back(std::string("R") + letter + std::to_string(bit));
     // POR: every pin an input; the latch is unknown on the part and reads 0 here.
     bus_.define(this, {
-        {port_addr, 0x00, rw(mask_), rd<&Port::read_port>, wr<&Port::write_port>},
-        {lat_addr, 0x00, rw(mask_), nullptr, wr<&Port::write_latch>},
-        {tris_addr, mask_, rw(mask_), nullptr, wr<&Port::write_tris>},
-    });
+                          {port_addr, 0x00, rw(mask_), rd<&Port::read_port>, wr<&Port::write_port>},
+                          {lat_addr, 0x00, rw(mask_), nullptr, wr<&Port::write_latch>},
+                          {tris_addr, mask_, rw(mask_), nullptr, wr<&Port::write_tris>},
+                      });
 }
 
 uint8_t Port::levels() const {

@@ -12,11 +12,14 @@ Timer0::Timer0(Core &core, SfrBus &bus, InterruptController &irq, Pin &t0cki)
     : core_(core), bus_(bus), irq_(irq), overflow_(this, &Timer0::on_overflow) {
     // T0CON resets to 0xFF: on, 8-bit, T0CKI clock, prescaler bypassed.
     bus_.define(this, {
-        {.addr = sfr::T0CON, .reset = 0xFF, .bits = rw(0xFF), .write = wr<&Timer0::write_t0con>,
-         .pre_write = pre<&Timer0::catch_up>},
-        {sfr::TMR0L, 0x00, rw(0xFF), rd<&Timer0::read_tmr0l>, wr<&Timer0::write_tmr0l>, false},
-        {sfr::TMR0H, 0x00, rw(0xFF), rd<&Timer0::read_tmr0h>, wr<&Timer0::write_tmr0h>},
-    });
+                          {.addr = sfr::T0CON,
+                           .reset = 0xFF,
+                           .bits = rw(0xFF),
+                           .write = wr<&Timer0::write_t0con>,
+                           .pre_write = pre<&Timer0::catch_up>},
+                          {sfr::TMR0L, 0x00, rw(0xFF), rd<&Timer0::read_tmr0l>, wr<&Timer0::write_tmr0l>, false},
+                          {sfr::TMR0H, 0x00, rw(0xFF), rd<&Timer0::read_tmr0h>, wr<&Timer0::write_tmr0h>},
+                      });
     t0cki.listen([this](uint64_t cycle, bool level) { on_t0cki(cycle, level); });
 }
 

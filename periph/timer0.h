@@ -48,8 +48,8 @@ private:
     Event overflow_;
     uint16_t counter_ = 0;
     uint8_t tmr0h_buffer_ = 0;
-    Prescaler prescaler_;      // Tcy or T0CKI edges counted towards the next increment
-    uint64_t base_ = 0;        // counter_ and prescaler_ are as of this cycle
+    Prescaler prescaler_;        // Tcy or T0CKI edges counted towards the next increment
+    uint64_t base_ = 0;          // counter_ and prescaler_ are as of this cycle
     uint64_t inhibit_until_ = 0; // no counting up to and including this cycle
 };
 

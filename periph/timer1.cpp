@@ -11,11 +11,14 @@ Timer1::Timer1(Core &core, SfrBus &bus, InterruptController &irq, Pin &t1cki, Pi
     // T1CON bit 6 is unimplemented on the FXX8.  With RD16=0 TMR1H is the
     // moving high byte, so it is not stable either.
     bus_.define(this, {
-        {.addr = sfr::T1CON, .reset = 0x00, .bits = rw(0xBF), .write = wr<&Timer1::write_t1con>,
-         .pre_write = pre<&Timer1::catch_up>},
-        {sfr::TMR1L, 0x00, rw(0xFF), rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
-        {sfr::TMR1H, 0x00, rw(0xFF), rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
-    });
+                          {.addr = sfr::T1CON,
+                           .reset = 0x00,
+                           .bits = rw(0xBF),
+                           .write = wr<&Timer1::write_t1con>,
+                           .pre_write = pre<&Timer1::catch_up>},
+                          {sfr::TMR1L, 0x00, rw(0xFF), rd<&Timer1::read_tmr1l>, wr<&Timer1::write_tmr1l>, false},
+                          {sfr::TMR1H, 0x00, rw(0xFF), rd<&Timer1::read_tmr1h>, wr<&Timer1::write_tmr1h>, false},
+                      });
     t1cki.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level, false); });
     t1osi.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level, true); });
 }

@@ -47,8 +47,8 @@ private:
     Event overflow_;
     uint16_t counter_ = 0;
     uint8_t tmr1h_buffer_ = 0;
-    Prescaler prescaler_;    // clocks counted towards the next increment
-    uint64_t base_ = 0;      // counter_ and prescaler_ are as of this cycle
+    Prescaler prescaler_; // clocks counted towards the next increment
+    uint64_t base_ = 0;   // counter_ and prescaler_ are as of this cycle
 };
 
 } // namespace pic18

@@ -9,12 +9,18 @@ namespace b = pic18::bits;
 Timer2::Timer2(Core &core, SfrBus &bus, InterruptController &irq)
     : core_(core), bus_(bus), irq_(irq), flag_(this, &Timer2::on_postscaler) {
     bus_.define(this, {
-        {.addr = sfr::T2CON, .reset = 0x00, .bits = rw(0x7F), .write = wr<&Timer2::write_t2con>,
-         .pre_write = pre<&Timer2::catch_up>},
-        {.addr = sfr::PR2, .reset = 0xFF, .bits = rw(0xFF), .write = wr<&Timer2::write_pr2>,
-         .pre_write = pre<&Timer2::catch_up>},
-        {sfr::TMR2, 0x00, rw(0xFF), rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
-    });
+                          {.addr = sfr::T2CON,
+                           .reset = 0x00,
+                           .bits = rw(0x7F),
+                           .write = wr<&Timer2::write_t2con>,
+                           .pre_write = pre<&Timer2::catch_up>},
+                          {.addr = sfr::PR2,
+                           .reset = 0xFF,
+                           .bits = rw(0xFF),
+                           .write = wr<&Timer2::write_pr2>,
+                           .pre_write = pre<&Timer2::catch_up>},
+                          {sfr::TMR2, 0x00, rw(0xFF), rd<&Timer2::read_tmr2>, wr<&Timer2::write_tmr2>, false},
+                      });
 }
 
 bool Timer2::on() const { return bus_.bit(sfr::T2CON, b::T2CON::TMR2ON); }
@@ -30,9 +36,7 @@ uint32_t Timer2::period() const { return bus_.get(sfr::PR2) + 1u; }
 
 // From TMR2 to the increment that follows TMR2 == PR2.  A TMR2 above PR2
 // (PR2 lowered under it) first counts up through FFh and wraps to 00h.
-uint64_t Timer2::increments_to_match() const {
-    return static_cast<uint8_t>(bus_.get(sfr::PR2) - counter_) + 1u;
-}
+uint64_t Timer2::increments_to_match() const { return static_cast<uint8_t>(bus_.get(sfr::PR2) - counter_) + 1u; }
 
 void Timer2::advance(uint64_t to) {
     if (to <= base_)

@@ -12,12 +12,12 @@ Usart::Usart(Core &core, SfrBus &bus, InterruptController &irq, Pin &tx, Pin &rx
     // TXSTA resets with TRMT set (TSR empty); TRMT, FERR, OERR and RX9D are
     // read-only, RCREG is written only by the receiver.
     bus_.define(this, {
-        {sfr::TXSTA, 0x02, rw(0xF5), nullptr, wr<&Usart::write_txsta>},
-        {sfr::RCSTA, 0x00, rw(0xF8), nullptr, wr<&Usart::write_rcsta>},
-        {sfr::TXREG, 0x00, rw(0xFF), nullptr, wr<&Usart::write_txreg>},
-        {sfr::RCREG, 0x00, read_only, rd<&Usart::read_rcreg>, nullptr, false},
-        {sfr::SPBRG, 0x00, rw(0xFF)},
-    });
+                          {sfr::TXSTA, 0x02, rw(0xF5), nullptr, wr<&Usart::write_txsta>},
+                          {sfr::RCSTA, 0x00, rw(0xF8), nullptr, wr<&Usart::write_rcsta>},
+                          {sfr::TXREG, 0x00, rw(0xFF), nullptr, wr<&Usart::write_txreg>},
+                          {sfr::RCREG, 0x00, read_only, rd<&Usart::read_rcreg>, nullptr, false},
+                          {sfr::SPBRG, 0x00, rw(0xFF)},
+                      });
     rx.listen([this](uint64_t cycle, bool level) { on_rx_line(cycle, level); });
 }
 
@@ -63,8 +63,8 @@ void Usart::write_txsta(uint16_t, uint8_t old_value, uint8_t new_value) {
 
 void Usart::write_rcsta(uint16_t, uint8_t old_value, uint8_t new_value) {
     auto has = [](uint8_t v, unsigned bit) { return ((v >> bit) & 1) != 0; };
-    bool was_ready = has(old_value, b::RCSTA::SPEN) && has(old_value, b::RCSTA::CREN) &&
-                     !has(old_value, b::RCSTA::OERR);
+    bool was_ready =
+        has(old_value, b::RCSTA::SPEN) && has(old_value, b::RCSTA::CREN) && !has(old_value, b::RCSTA::OERR);
     bool spen_was = has(old_value, b::RCSTA::SPEN), spen = has(new_value, b::RCSTA::SPEN);
     if (spen_was && !spen) { // clearing SPEN resets the USART and frees RC6
         reset_receiver();
@@ -111,9 +111,7 @@ uint8_t Usart::read_rcreg(uint16_t) {
 
 // ---- Transmitter ----
 
-bool Usart::tx_enabled() const {
-    return bus_.bit(sfr::RCSTA, b::RCSTA::SPEN) && bus_.bit(sfr::TXSTA, b::TXSTA::TXEN);
-}
+bool Usart::tx_enabled() const { return bus_.bit(sfr::RCSTA, b::RCSTA::SPEN) && bus_.bit(sfr::TXSTA, b::TXSTA::TXEN); }
 
 void Usart::schedule_load(uint64_t at) { core_.schedule(load_, at); }
 

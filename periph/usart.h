@@ -15,9 +15,9 @@
 #pragma once
 
 #include "kernel/core.h"
-#include "periph/interrupts.h"
 #include "kernel/pin.h"
 #include "kernel/sfr_bus.h"
+#include "periph/interrupts.h"
 
 #include <deque>
 #include <functional>
@@ -92,15 +92,15 @@ private:
     Event load_, tx_bit_, sample_;
 
     bool txreg_full_ = false;
-    uint16_t tsr_ = 0;         // the frame's data bits, shifted out LSB first
+    uint16_t tsr_ = 0; // the frame's data bits, shifted out LSB first
     unsigned tx_data_bits_ = 0;
-    unsigned tx_next_ = 0;     // bit of the frame to drive next: 1..data bits, then stop, then end
+    unsigned tx_next_ = 0; // bit of the frame to drive next: 1..data bits, then stop, then end
     uint64_t tx_bit_cycles_ = 0;
-    bool tx_level_ = true;     // the line idles high
+    bool tx_level_ = true; // the line idles high
 
     bool rx_busy_ = false;
-    uint64_t rx_start_ = 0;    // cycle of the start bit's falling edge
-    uint64_t rx_tick_q_ = 0;   // one sixteenth of a bit, in Fosc clocks
+    uint64_t rx_start_ = 0;  // cycle of the start bit's falling edge
+    uint64_t rx_tick_q_ = 0; // one sixteenth of a bit, in Fosc clocks
     unsigned rx_bit_ = 0, rx_sample_ = 0, rx_ones_ = 0, rx_data_bits_ = 0;
     uint16_t rsr_ = 0;
     bool line_ = false, line_prev_ = false;

@@ -8,8 +8,7 @@ uint64_t cycles_for(uint64_t ps, uint64_t tcy_ps) { return (ps + tcy_ps - 1) / t
 
 } // namespace
 
-AnalogMux::AnalogMux(Core &core, uint64_t tcy_ps, Pin &a, Pin &b, Pin &c, AnalogNet &z, Pin *inh,
-                     AnalogMuxSpec spec)
+AnalogMux::AnalogMux(Core &core, uint64_t tcy_ps, Pin &a, Pin &b, Pin &c, AnalogNet &z, Pin *inh, AnalogMuxSpec spec)
     : core_(core), spec_(spec), t_off_(cycles_for(spec.t_off_ps, tcy_ps)), t_on_(cycles_for(spec.t_on_ps, tcy_ps)),
       a_(a), b_(b), c_(c), inh_(inh), z_(z), open_(this, &AnalogMux::on_open), close_(this, &AnalogMux::on_close) {
     for (Pin *p : {&a_, &b_, &c_, inh_})

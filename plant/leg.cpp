@@ -51,8 +51,8 @@ void Leg::load_servos(uint64_t cycle) {
 
 void Leg::set_foot_forces(uint64_t cycle, const std::array<double, kSensors> &newtons) {
     for (int i = 0; i < kSensors; ++i) {
-        double v = std::clamp(newtons[static_cast<std::size_t>(i)] * spec_.sensor_volts_per_newton, 0.0,
-                              spec_.supply_volts);
+        double v =
+            std::clamp(newtons[static_cast<std::size_t>(i)] * spec_.sensor_volts_per_newton, 0.0, spec_.supply_volts);
         sensor(i).drive(cycle, v, spec_.sensor_ohms);
     }
 }

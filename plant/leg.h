@@ -25,8 +25,7 @@ struct LinkSpec {
 struct LegSpec {
     std::array<LinkSpec, 2> links{{{0.095, 0.450, 0.047}, {0.095, 0.450, 0.047}}};
     // Front-left, front-right, rear-left, rear-right (x, y) in mm.
-    std::array<Eigen::Vector2d, 4> sensors_mm{
-        {{-32.5, 6.20}, {32.0, 6.20}, {-35.0, -6.25}, {34.0, -6.25}}};
+    std::array<Eigen::Vector2d, 4> sensors_mm{{{-32.5, 6.20}, {32.0, 6.20}, {-35.0, -6.25}, {34.0, -6.25}}};
     double sensor_volts_per_newton = 0.25; // chosen: 20 N at 5 V
     double sensor_ohms = 1000;             // chosen: a buffered bridge output
     double supply_volts = 5;               // sensor outputs clip here

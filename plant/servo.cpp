@@ -64,7 +64,8 @@ void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
                                " comes before the state's cycle " + std::to_string(seg_.start));
     Segment s{cycle, drive_end, state(seg_, cycle), u, load};
     seg_ = s;
-    out_.drive(cycle, [this, s](uint64_t c) { return volts(s, c); }, spec_.pot_ohms);
+    out_.drive(
+        cycle, [this, s](uint64_t c) { return volts(s, c); }, spec_.pot_ohms);
 }
 
 // The exact solution of w' = (w_ss - w) / tau_m with w_ss = w0 (u - Tload /

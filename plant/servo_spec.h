@@ -10,18 +10,18 @@
 namespace pic18 {
 
 struct ServoSpec {
-    double sec_per_60deg = 0.19;  // no-load speed at 4.8 V
-    double stall_kgcm = 3.0;      // stall torque at 4.8 V
-    double dead_band_us = 5;      // pulse-width dead band, whole width
-    double loop_tau_s = 0.075;    // small-signal closed-loop time constant
-    double motor_tau_s = 0.010;   // mechanical time constant at the output (chosen)
-    double stall_amps = 0.5;      // drive current at stall
-    double centre_us = 1500;      // pulse width at 0 degrees
-    double us_per_end = 500;      // width change from the centre to an end
-    double travel_deg = 90;       // angle at an end, either side
-    double valid_min_us = 500;    // shorter or longer pulses are ignored
+    double sec_per_60deg = 0.19; // no-load speed at 4.8 V
+    double stall_kgcm = 3.0;     // stall torque at 4.8 V
+    double dead_band_us = 5;     // pulse-width dead band, whole width
+    double loop_tau_s = 0.075;   // small-signal closed-loop time constant
+    double motor_tau_s = 0.010;  // mechanical time constant at the output (chosen)
+    double stall_amps = 0.5;     // drive current at stall
+    double centre_us = 1500;     // pulse width at 0 degrees
+    double us_per_end = 500;     // width change from the centre to an end
+    double travel_deg = 90;      // angle at an end, either side
+    double valid_min_us = 500;   // shorter or longer pulses are ignored
     double valid_max_us = 2500;
-    double frame_s = 0.020;       // PWM period the drive stretch is scaled to
+    double frame_s = 0.020; // PWM period the drive stretch is scaled to
     double pot_volts_centre = 1.5;
     double pot_volts_per_end = 0.5;
     double pot_ohms = 2500;

@@ -1,11 +1,11 @@
 // pic18sim: run one or more firmware files on simulated PIC18F258s.
 #include "can/candump.h"
-#include "pic18sim/options.h"
 #include "io/recorder.h"
-#include "io/vcd_stream.h"
-#include "pic18sim/summary.h"
-#include "mcu/system.h"
 #include "io/usart_pty.h"
+#include "io/vcd_stream.h"
+#include "mcu/system.h"
+#include "pic18sim/options.h"
+#include "pic18sim/summary.h"
 
 #include <chrono>
 #include <cmath>
@@ -41,7 +41,8 @@ PtyLink attach_pty(System &sys, const RunnerOptions &o) {
     if (!o.usart_pty)
         return link;
     link.pty = std::make_unique<UsartPty>(o.usart_pty_link);
-    link.line = std::make_unique<SerialLine>(*sys.mcus().front(), *link.pty, SerialLineConfig{o.usart_baud.value_or(0), 8});
+    link.line =
+        std::make_unique<SerialLine>(*sys.mcus().front(), *link.pty, SerialLineConfig{o.usart_baud.value_or(0), 8});
     std::cerr << "pic18sim: " << sys.mcus().front()->name() << " USART on " << link.pty->slave_name()
               << (o.usart_pty_link.empty() ? "" : " (" + o.usart_pty_link + ")") << std::endl;
     return link;
@@ -186,8 +187,9 @@ int run(const RunnerOptions &o) {
             if (link.pty)
                 link.pty->exchange(*link.line);
             if (pace > 0)
-                sleep_until_or_stopped(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace)));
+                sleep_until_or_stopped(t0 +
+                                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(static_cast<double>(next) * tcy_s / pace)));
         }
     } catch (const FirmwareFault &) {
         // The run ends at the fault; its outputs are still written below.
@@ -199,8 +201,8 @@ int run(const RunnerOptions &o) {
         trace->finish(cycles);
     RunFigures fig{cycles, std::max(wall, 1e-9)};
     if (link.pty)
-        fig.far_end = FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(),
-                                    link.pty->dropped()};
+        fig.far_end =
+            FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(), link.pty->dropped()};
     fig.stopped_by_signal = g_stop_requested != 0;
     if (can_link) {
         if (can_link->file && !can_link->file->flush())

@@ -20,10 +20,10 @@ struct RunnerOptions {
     bool json = false;
     bool spin_fast_forward = true;
     std::size_t stack_bytes = 512 * 1024; // each MCU's firmware host stack (--stack KIB)
-    bool usart_pty = false;            // attach mcu0's USART to a pseudo-terminal
-    std::string usart_pty_link;        // and make this symlink to it
-    std::optional<double> usart_baud;  // the far end's baud; unset: the firmware's own rate
-    std::optional<double> pace;        // simulated seconds per wall second; 0: unpaced
+    bool usart_pty = false;               // attach mcu0's USART to a pseudo-terminal
+    std::string usart_pty_link;           // and make this symlink to it
+    std::optional<double> usart_baud;     // the far end's baud; unset: the firmware's own rate
+    std::optional<double> pace;           // simulated seconds per wall second; 0: unpaced
     std::optional<uint64_t> can_bit_ns;   // --can-bitrate: one CAN bus joining every MCU
     std::vector<std::string> can_faults;  // fault SPECs, checked by can::parse_fault
     std::string can_log;                  // candump log of the bus

@@ -21,8 +21,8 @@ struct FarEndFigures {
 // The CAN bus (--can-bitrate).
 struct CanFigures {
     uint64_t bit_ns;
-    uint64_t frames;     // frames delivered (each once)
-    std::string log;     // the candump file, or empty
+    uint64_t frames; // frames delivered (each once)
+    std::string log; // the candump file, or empty
 };
 
 struct RunFigures {

@@ -50,9 +50,7 @@ Bench::Bench(const ScopeOptions &o)
     });
 }
 
-Move Bench::move_for(int unit) {
-    return {{30 - 8 * unit, -45 + 6 * unit, 20 - 6 * unit}, 25 + 5 * unit};
-}
+Move Bench::move_for(int unit) { return {{30 - 8 * unit, -45 + 6 * unit, 20 - 6 * unit}, 25 + 5 * unit}; }
 
 const pic18::EdgeRecorder &Bench::pin_recorder(int unit, const std::string &name, const std::string &label) {
     for (const pic18::EdgeRecorder &r : pins_)

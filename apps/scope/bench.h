@@ -5,11 +5,11 @@
 // recorders hold one period's changes however long the run.
 #pragma once
 
+#include "boards/slave_rig.h"
+#include "io/vcd_stream.h"
 #include "scope/options.h"
 #include "scope/plot.h"
 #include "scope/pwm_stats.h"
-#include "boards/slave_rig.h"
-#include "io/vcd_stream.h"
 
 #include <array>
 #include <deque>

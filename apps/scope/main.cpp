@@ -1,13 +1,13 @@
 // scope: run a board, record its pins and analog nets, tabulate the PWM
 // channels, write the recording as a VCD and a PNG.
+#include "io/vcd_stream.h"
+#include "pic18sim/summary.h"
+#include "protocol.h"
 #include "scope/bench.h"
 #include "scope/options.h"
 #include "scope/output_file.h"
 #include "scope/plot.h"
 #include "scope/pwm_stats.h"
-#include "io/vcd_stream.h"
-#include "protocol.h"
-#include "pic18sim/summary.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,8 +40,8 @@ std::string unit_prefix(const Bench &b, int unit, const char *sep) {
 
 void print_row(int width, const std::string &channel, const char *pin, const char *kind, const Spread &s,
                double us_per_cycle) {
-    std::printf("%-*s %-4s %-7s %6zu %11.3f %11.3f %11.3f %10.3f %9llu %11.1f %9llu %10llu\n", width,
-                channel.c_str(), pin, kind, s.count, static_cast<double>(s.min) * us_per_cycle, s.mean * us_per_cycle,
+    std::printf("%-*s %-4s %-7s %6zu %11.3f %11.3f %11.3f %10.3f %9llu %11.1f %9llu %10llu\n", width, channel.c_str(),
+                pin, kind, s.count, static_cast<double>(s.min) * us_per_cycle, s.mean * us_per_cycle,
                 static_cast<double>(s.max) * us_per_cycle, static_cast<double>(s.jitter()) * us_per_cycle,
                 static_cast<unsigned long long>(s.min), s.mean, static_cast<unsigned long long>(s.max),
                 static_cast<unsigned long long>(s.jitter()));
@@ -204,8 +204,8 @@ void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
     if (b.units() == 1)
         std::printf("scope: board %s, SCU %d, firmware %s\n", o.board.c_str(), o.scu, o.firmware.c_str());
     else
-        std::printf("scope: board %s, %d units (SCU 0..%d), firmware %s\n", o.board.c_str(), b.units(),
-                    b.units() - 1, o.firmware.c_str());
+        std::printf("scope: board %s, %d units (SCU 0..%d), firmware %s\n", o.board.c_str(), b.units(), b.units() - 1,
+                    o.firmware.c_str());
     std::printf("simulated %llu Tcy = %.6f s at %g MHz\n", static_cast<unsigned long long>(end),
                 static_cast<double>(end) * static_cast<double>(tcy_ps) * 1e-12, b.rig().config().fosc_hz / 1e6);
     if (w.begin > 0 || w.end < end)

@@ -148,8 +148,8 @@ TEST(MasterStandin, SensorPacketCycleIsTheFramesEnd) {
 TEST(MasterStandin, OtherFramesAreCountedAsUnexpected) {
     Bench b;
     b.peer.send(frame(PROTO_ID(PROTO_KIND_SENS0, 1), {}, 7)); // short
-    b.peer.send(frame(0x080, {}));                           // not the protocol's
-    b.peer.send(frame(PROTO_ID(PROTO_KIND_ACT0, 1), {}));    // another master's
+    b.peer.send(frame(0x080, {}));                            // not the protocol's
+    b.peer.send(frame(PROTO_ID(PROTO_KIND_ACT0, 1), {}));     // another master's
     b.bus.advance_to(1'000'000);
     EXPECT_EQ(b.master.unexpected_frames(), 3);
     EXPECT_TRUE(b.master.sensor0().empty());

@@ -2,14 +2,14 @@
 // PNG (decoded here with libpng), rasterising traces into columns, the
 // plot's lanes and time axis, the options; and the analog recorder behind
 // its analog traces.
+#include "io/recorder.h"
+#include "io/vcd_stream.h"
 #include "scope/bench.h"
 #include "scope/options.h"
 #include "scope/plot.h"
 #include "scope/png.h"
 #include "scope/pwm_stats.h"
 #include "scope/raster.h"
-#include "io/recorder.h"
-#include "io/vcd_stream.h"
 #include "slave_pins.h"
 
 #include <gtest/gtest.h>

@@ -4,9 +4,9 @@
 // bad configurations refused with a reason.
 #include "boards/slave_rig.h"
 
+#include "io/recorder.h"
 #include "pic18/sfr_map.h"
 #include "protocol.h"
-#include "io/recorder.h"
 #include "slave_pins.h"
 
 #include <gtest/gtest.h>
@@ -276,7 +276,6 @@ TEST(SlaveRig, SeveralUnitsAreDeterministic) {
             edges.push_back(r->edges());
         for (const SensorPacket0 &s : rig.master().sensor0())
             answers.push_back(s.cycle * 8 + static_cast<uint64_t>(s.scu));
-
     };
     std::vector<std::vector<Edge>> a, b;
     std::vector<uint64_t> sa, sb;

@@ -66,7 +66,7 @@ TEST(CanBus, FrameAtOnceMatchesBitByBit) {
 
 TEST(CanBus, SameSeedSameLogOtherSeedOtherLog) {
     Outcome a = traffic({"bitflip:p=1e-3:seed=7"}), b = traffic({"bitflip:p=1e-3:seed=7"}),
-        c = traffic({"bitflip:p=1e-3:seed=8"});
+            c = traffic({"bitflip:p=1e-3:seed=8"});
     EXPECT_EQ(a.candump, b.candump);
     EXPECT_EQ(a.events, b.events);
     EXPECT_NE(a.candump, c.candump);
@@ -349,7 +349,8 @@ TEST(CanBus, SmallBitRateErrorIsAbsorbedByResynchronisation) {
         ASSERT_FALSE(a.transmitted.empty());
         EXPECT_EQ(a.transmitted[0].second, frame(0x300, {0x12, 0x34, 0}));
         EXPECT_GT(a.transmitted[0].first, off.states[1].first);
-        EXPECT_EQ(a.states, (std::vector<std::pair<uint64_t, Counters>>{{a.errors[11].first, {96, 0, ErrorState::Warning}}}));
+        EXPECT_EQ(a.states,
+                  (std::vector<std::pair<uint64_t, Counters>>{{a.errors[11].first, {96, 0, ErrorState::Warning}}}));
     }
 }
 

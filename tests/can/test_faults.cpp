@@ -67,12 +67,15 @@ TEST(CanFaultSpec, BadSpecsSayWhyOnOneLine) {
     EXPECT_EQ(error_of("bitflip"), "bad CAN fault \"bitflip\": missing t= or p=");
     EXPECT_EQ(error_of("bitflip:t=1ms:p=0.1"), "bad CAN fault \"bitflip:t=1ms:p=0.1\": give t= or p=, not both");
     EXPECT_EQ(error_of("bitflip:p=0.1"), "bad CAN fault \"bitflip:p=0.1\": missing seed=");
-    EXPECT_EQ(error_of("bitflip:p=2:seed=1"), "bad CAN fault \"bitflip:p=2:seed=1\": p=2 must be a probability in (0, 1]");
-    EXPECT_EQ(error_of("bitflip:t=1.5"), "bad CAN fault \"bitflip:t=1.5\": t=1.5 is not a time (e.g. 250us, 1.5ms, 2s)");
+    EXPECT_EQ(error_of("bitflip:p=2:seed=1"),
+              "bad CAN fault \"bitflip:p=2:seed=1\": p=2 must be a probability in (0, 1]");
+    EXPECT_EQ(error_of("bitflip:t=1.5"),
+              "bad CAN fault \"bitflip:t=1.5\": t=1.5 is not a time (e.g. 250us, 1.5ms, 2s)");
     EXPECT_EQ(error_of("bitflip:t=1ms:seed=3"),
               "bad CAN fault \"bitflip:t=1ms:seed=3\": seed=, from= and to= go with p=, not t=");
     EXPECT_EQ(error_of("disconnect:from=1ms"), "bad CAN fault \"disconnect:from=1ms\": missing node=");
-    EXPECT_EQ(error_of("disconnect:node=x:from=1ms"), "bad CAN fault \"disconnect:node=x:from=1ms\": node=x is not a number");
+    EXPECT_EQ(error_of("disconnect:node=x:from=1ms"),
+              "bad CAN fault \"disconnect:node=x:from=1ms\": node=x is not a number");
     EXPECT_EQ(error_of("disconnect:node=1:from=2ms:to=1ms"),
               "bad CAN fault \"disconnect:node=1:from=2ms:to=1ms\": to= must be later than from=");
     EXPECT_EQ(error_of("noack:at=1ms"), "bad CAN fault \"noack:at=1ms\": unknown key 'at' (expected from, to)");
@@ -84,6 +87,7 @@ TEST(CanFaultSpec, BadSpecsSayWhyOnOneLine) {
               "bad CAN fault \"babble:node=1:id=1:data=ABC\": data=ABC must be 0 to 8 bytes of hex digits");
     EXPECT_EQ(error_of("babble:node=1:id=1:rtr=1:data=AB"),
               "bad CAN fault \"babble:node=1:id=1:rtr=1:data=AB\": a remote frame (rtr=1) carries no data=");
-    EXPECT_EQ(error_of("babble:node=1:id=1:ext=yes"), "bad CAN fault \"babble:node=1:id=1:ext=yes\": ext=yes must be 0 or 1");
+    EXPECT_EQ(error_of("babble:node=1:id=1:ext=yes"),
+              "bad CAN fault \"babble:node=1:id=1:ext=yes\": ext=yes must be 0 or 1");
     EXPECT_EQ(error_of("stuck-dominant:from=1ms"), "bad CAN fault \"stuck-dominant:from=1ms\": missing to=");
 }

@@ -72,7 +72,7 @@ struct StuffSearch {
     static bool fixed(int pos, bool &level) {
         // SOF, RTR, IDE, r0 dominant; DLC = 1000
         static const std::pair<int, bool> f[] = {{0, false}, {12, false}, {13, false}, {14, false},
-                                                {15, true},  {16, false}, {17, false}, {18, false}};
+                                                 {15, true}, {16, false}, {17, false}, {18, false}};
         for (auto [p, l] : f)
             if (p == pos) {
                 level = l;

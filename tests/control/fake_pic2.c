@@ -15,8 +15,7 @@ static long waited;
 static int filterOnTick;
 static bool pwm;
 
-void fake_pic2_reset(void)
-{
+void fake_pic2_reset(void) {
     byte i;
     for (i = 0; i < N_SERVOS; i++) {
         servoOffset[i] = 0;
@@ -35,14 +34,12 @@ void fake_pic2_reset(void)
     pwm = false;
 }
 
-void fake_set_servo_adc(int servo, int even, int odd)
-{
+void fake_set_servo_adc(int servo, int even, int odd) {
     adc[0][servo] = (word)even;
     adc[1][servo] = (word)odd;
 }
 
-void fake_set_force_raw(int sensor, int even, int odd)
-{
+void fake_set_force_raw(int sensor, int even, int odd) {
     force[0][sensor] = (byte)even;
     force[1][sensor] = (byte)odd;
 }
@@ -55,13 +52,9 @@ int fake_ticks(void) { return tickCount; }
 int fake_filter_on_tick(void) { return filterOnTick; }
 int fake_pwm_on(void) { return pwm; }
 
-void wait(word ms)
-{
-    waited += ms;
-}
+void wait(word ms) { waited += ms; }
 
-void waitTick(void)
-{
+void waitTick(void) {
     byte i, odd;
     tickCount++;
     odd = (byte)(tickCount & 1);
@@ -71,24 +64,16 @@ void waitTick(void)
         forceRaw7[i] = force[odd][i];
 }
 
-void servoActuation(byte i, signed char position)
-{
-    command[i] = position;
-}
+void servoActuation(byte i, signed char position) { command[i] = position; }
 
-void statusPWM(bool on)
-{
-    pwm = on;
-}
+void statusPWM(bool on) { pwm = on; }
 
-void statusFilter(bool on)
-{
+void statusFilter(bool on) {
     if (on && filterOnTick < 0)
         filterOnTick = tickCount;
 }
 
-signed char limitPosition(short position)
-{
+signed char limitPosition(short position) {
     if (position > 90)
         return 90;
     if (position < -90)

@@ -4,12 +4,6 @@
 
 static signed char requested[N_SERVOS];
 
-void servoRequest(byte i, signed char position)
-{
-    requested[i] = position;
-}
+void servoRequest(byte i, signed char position) { requested[i] = position; }
 
-int fake_requested(int servo)
-{
-    return requested[servo];
-}
+int fake_requested(int servo) { return requested[servo]; }

@@ -2,8 +2,8 @@
 // master stand-in sends actuation packets, the simulated servos and leg
 // answer through the multiplexer and the ADC.  Tolerances: docs/control.md
 // (K15).  Times are simulated: the rig's cycles.
-#include "io/recorder.h"
 #include "boards/slave_rig.h"
+#include "io/recorder.h"
 
 #include "protocol.h"
 #include "slave_pins.h"

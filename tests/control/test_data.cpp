@@ -56,16 +56,18 @@ Eigen::Vector2d foot_mm(double q1, double q2) {
 } // namespace
 
 TEST(ControlData, CentreOfPressureMatchesThePlants) {
-    for (std::array<int, 4> counts : {std::array{20, 20, 20, 20}, std::array{40, 0, 0, 0},
-                                      std::array{0, 0, 0, 90}, std::array{10, 30, 50, 70},
-                                      std::array{127, 3, 64, 1}, std::array{5, 60, -20, 0}}) {
+    for (std::array<int, 4> counts :
+         {std::array{20, 20, 20, 20}, std::array{40, 0, 0, 0}, std::array{0, 0, 0, 90}, std::array{10, 30, 50, 70},
+          std::array{127, 3, 64, 1}, std::array{5, 60, -20, 0}}) {
         auto expected = plant_cop(counts);
         ASSERT_TRUE(expected.has_value());
         Eigen::Vector2d got;
         ASSERT_TRUE(firmware_cop(counts, got));
         // The firmware rounds to 0.1 mm.
-        EXPECT_NEAR(got.x(), expected->x(), 0.051) << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
-        EXPECT_NEAR(got.y(), expected->y(), 0.051) << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
+        EXPECT_NEAR(got.x(), expected->x(), 0.051)
+            << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
+        EXPECT_NEAR(got.y(), expected->y(), 0.051)
+            << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
     }
 }
 
@@ -81,8 +83,8 @@ TEST(ControlData, UnloadedFootHasNoCentreOfPressure) {
 // under 1 % of 95 mm/rad, so 2 mm/rad in all.  Angles are the servos'
 // -90..+90.
 TEST(ControlData, JacobianIsTheDerivativeOfTheFootPosition) {
-    for (auto [hip, knee] : {std::pair{0, 0}, {30, -45}, {-60, 90}, {90, 0}, {-20, 85}, {45, 45},
-                             {-90, -90}, {90, 90}, {10, -75}}) {
+    for (auto [hip, knee] :
+         {std::pair{0, 0}, {30, -45}, {-60, 90}, {90, 0}, {-20, 85}, {45, 45}, {-90, -90}, {90, 90}, {10, -75}}) {
         fake_reset();
         fake_set_angles(hip, knee);
         int j[2][2];

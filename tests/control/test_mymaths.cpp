@@ -24,8 +24,8 @@ int truncated_sine(int degrees) {
 } // namespace
 
 TEST(MyMaths, SineTableHasTheManualsSamples) {
-    for (auto [angle, value] : {std::pair{0, 0}, {1, 1}, {2, 3}, {3, 5}, {4, 6}, {5, 8}, {81, 98},
-                                {82, 99}, {83, 99}, {89, 99}, {90, 100}})
+    for (auto [angle, value] :
+         {std::pair{0, 0}, {1, 1}, {2, 3}, {3, 5}, {4, 6}, {5, 8}, {81, 98}, {82, 99}, {83, 99}, {89, 99}, {90, 100}})
         EXPECT_EQ(seno(static_cast<short>(angle)), value) << angle << " deg";
 }
 

@@ -59,7 +59,8 @@ TEST(ServoCalibration, OffsetsMakeTheLawReadTheRequestedPositions) {
     calibration();
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(fake_command(i), pos[static_cast<std::size_t>(i)]) << "servo " << i;
-        EXPECT_EQ(law(adc[static_cast<std::size_t>(i)], fake_servo_offset(i)), pos[static_cast<std::size_t>(i)]) << "servo " << i;
+        EXPECT_EQ(law(adc[static_cast<std::size_t>(i)], fake_servo_offset(i)), pos[static_cast<std::size_t>(i)])
+            << "servo " << i;
     }
 }
 
@@ -131,7 +132,7 @@ TEST(ServoControllers, LocomotionPidFollowsTheIncrementalLaw) {
         ASSERT_EQ(fake_command(0), command) << "tick " << k;
         measured = command - 3;
     }
-    EXPECT_EQ(measured, 20); // the integral took the droop out
+    EXPECT_EQ(measured, 20);       // the integral took the droop out
     EXPECT_EQ(fake_command(1), 0); // PID off: open loop
 }
 

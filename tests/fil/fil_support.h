@@ -2,9 +2,9 @@
 // pic18_add_firmware and run it on a simulated MCU.
 #pragma once
 
+#include "io/recorder.h"
 #include "mcu/mcu.h"
 #include "pic18/sfr_map.h"
-#include "io/recorder.h"
 
 #include <memory>
 #include <string>

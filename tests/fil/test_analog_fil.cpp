@@ -3,8 +3,8 @@
 // are measured between SFR accesses the firmware made (traced with their
 // cycles) and flag changes seen cycle by cycle, so they do not depend on
 // what the compiled code costs.
-#include "plant/analog_mux.h"
 #include "fil_support.h"
+#include "plant/analog_mux.h"
 
 #include <gtest/gtest.h>
 

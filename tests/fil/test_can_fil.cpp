@@ -2,8 +2,8 @@
 // bus at 1 Mbit/s (10 Tcy per bit at 40 MHz), in a System's lock-step.
 // Arrival cycles are read from the receiver's PIR3 cycle by cycle; requests
 // from the firmware's own SFR writes.
-#include "fil_support.h"
 #include "can/candump.h"
+#include "fil_support.h"
 #include "mcu/system.h"
 
 #include <gtest/gtest.h>
@@ -189,8 +189,8 @@ TEST(CanFirmware, LoneTransmitterClimbsToErrorPassiveAndStaysThere) {
     EXPECT_EQ(n.m[0]->bus().read(sfr::TXERRCNT), 128);
     n.sys.run_until(200000); // 20 ms
     EXPECT_EQ(n.m[0]->bus().read(sfr::TXERRCNT), 128);
-    EXPECT_EQ(n.comstat(0) & 0x3F, (1u << bits::COMSTAT::TXBP) | (1u << bits::COMSTAT::TXWARN) |
-                                       (1u << bits::COMSTAT::EWARN));
+    EXPECT_EQ(n.comstat(0) & 0x3F,
+              (1u << bits::COMSTAT::TXBP) | (1u << bits::COMSTAT::TXWARN) | (1u << bits::COMSTAT::EWARN));
     EXPECT_TRUE(n.m[0]->bus().read(sfr::TXB0CON) >> bits::TXB0CON::TXREQ & 1);
     EXPECT_TRUE(n.m[0]->bus().read(sfr::TXB0CON) >> bits::TXB0CON::TXERR & 1);
     EXPECT_TRUE(n.values(0, sfr::LATC) == std::vector<uint8_t>{0});
@@ -278,7 +278,7 @@ TEST(CanFirmware, ANodeOnAnotherBitRateSeesAndCausesErrors) {
         Net n({"can_tx", "can_rx", slow ? "can_tx_500k" : "can_tx_low"});
         n.sys.run_until(200000);
         can::NodeTiming t = n.sys.can_bus()->timing(2);
-        EXPECT_EQ(t.bit_ns, slow ? 2000u : 1000u); // 10 TQ
+        EXPECT_EQ(t.bit_ns, slow ? 2000u : 1000u);   // 10 TQ
         EXPECT_EQ(t.sample_ns, slow ? 1400u : 700u); // sync + PRSEG 3 + SEG1PH 3
         for (int i = 0; i < 3; ++i)
             std::printf("%s: mcu%d TEC %d REC %d errors %llu sent %llu received %llu lost arbitration %llu\n",

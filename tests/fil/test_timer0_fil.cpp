@@ -71,7 +71,7 @@ TEST(Timer0Firmware, SixteenBitReadAndWriteBuffering) {
     TracedAccess wl = at(sfr::TMR0L, true), rl = at(sfr::TMR0L, false), rh = at(sfr::TMR0H, false);
     EXPECT_EQ(at(sfr::TMR0H, true).access.value, 0x12);
     EXPECT_LT(at(sfr::TMR0H, true).cycle, wl.cycle); // high byte written first
-    EXPECT_LT(rl.cycle, rh.cycle);                    // low byte read first
+    EXPECT_LT(rl.cycle, rh.cycle);                   // low byte read first
     uint16_t read = static_cast<uint16_t>(rh.access.value << 8 | rl.access.value);
     uint16_t expected = static_cast<uint16_t>(0x12F0 + (rl.cycle - wl.cycle - Timer0::kWriteInhibit));
     EXPECT_EQ(read, expected);

@@ -20,9 +20,9 @@ constexpr uint64_t kDatasheetLatencyTcy = 3;
 
 namespace {
 
-constexpr uint64_t kBit = 88;        // SPBRG 21, BRGH 1: 113636 Bd
+constexpr uint64_t kBit = 88; // SPBRG 21, BRGH 1: 113636 Bd
 constexpr uint64_t kFrame = 10 * kBit;
-constexpr uint64_t kWindow = 10000;  // the runner's lock-step window
+constexpr uint64_t kWindow = 10000; // the runner's lock-step window
 
 // Frame starts on RC6: a falling edge at least one frame after the last start.
 // Every edge of a frame must lie a whole number of bits after its start.

@@ -18,8 +18,7 @@ bool unimplemented(unsigned addr) {
 }
 
 bool implemented(unsigned addr) {
-    return std::any_of(std::begin(kSfrTable), std::end(kSfrTable),
-                       [&](const SfrInfo &s) { return s.addr == addr; });
+    return std::any_of(std::begin(kSfrTable), std::end(kSfrTable), [&](const SfrInfo &s) { return s.addr == addr; });
 }
 
 TEST(SfrMap, Addresses) {
@@ -54,11 +53,11 @@ TEST(SfrMap, MatchesFirmwareAbi) {
 }
 
 TEST(SfrMap, TableIsSortedWithOneNamePerAddress) {
-    EXPECT_TRUE(std::adjacent_find(std::begin(kSfrTable), std::end(kSfrTable),
-                                   [](const SfrInfo &a, const SfrInfo &b) { return a.addr >= b.addr; }) ==
-                std::end(kSfrTable));
-    auto tmr0 = std::find_if(std::begin(kSfrTable), std::end(kSfrTable),
-                             [](const SfrInfo &s) { return s.addr == sfr::TMR0L; });
+    EXPECT_TRUE(std::adjacent_find(std::begin(kSfrTable), std::end(kSfrTable), [](const SfrInfo &a, const SfrInfo &b) {
+                    return a.addr >= b.addr;
+                }) == std::end(kSfrTable));
+    auto tmr0 =
+        std::find_if(std::begin(kSfrTable), std::end(kSfrTable), [](const SfrInfo &s) { return s.addr == sfr::TMR0L; });
     ASSERT_NE(tmr0, std::end(kSfrTable));
     EXPECT_EQ(std::string_view(tmr0->name), "TMR0L");
 }

@@ -16,7 +16,7 @@ constexpr uint64_t kReplyWithin = 10 * kTcyPerMs;
 struct Exchange {
     uint64_t command_end; // the command's last stop bit ends (RC7)
     Message reply;
-    uint64_t reply_end;   // the reply's last stop bit ends (RC6)
+    uint64_t reply_end; // the reply's last stop bit ends (RC6)
     uint64_t latency() const { return reply_end - command_end; }
 };
 

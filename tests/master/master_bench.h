@@ -22,9 +22,9 @@
 
 namespace pic18::test {
 
-constexpr uint64_t kTcyPerMs = 10000;                          // 40 MHz
-constexpr uint64_t kByteTcy = 10 * SERIAL_BIT_TCY;              // 880: 10 bits of 88 Tcy
-constexpr uint64_t kFrameTcy = SERIAL_FRAME_BYTES * kByteTcy;   // 5 280: a 6-byte message
+constexpr uint64_t kTcyPerMs = 10000;                         // 40 MHz
+constexpr uint64_t kByteTcy = 10 * SERIAL_BIT_TCY;            // 880: 10 bits of 88 Tcy
+constexpr uint64_t kFrameTcy = SERIAL_FRAME_BYTES * kByteTcy; // 5 280: a 6-byte message
 // The slaves' CAN modules are configured well before this (decisions B15).
 constexpr uint64_t kStartCycle = 20 * kTcyPerMs;
 
@@ -36,8 +36,8 @@ struct BusFrame {
 };
 
 struct MasterBenchConfig {
-    int units = 1;       // SCU ids 0..units-1
-    double pc_baud = 0;  // 0: the master's own rate, exactly
+    int units = 1;                                 // SCU ids 0..units-1
+    double pc_baud = 0;                            // 0: the master's own rate, exactly
     std::string master_firmware = MASTER_FIRMWARE; // a variant built by tests/master
 };
 

@@ -160,8 +160,8 @@ TEST(MasterCommands, ApplyControlOnSendsPidFlagsThenTheControlType) {
         EXPECT_EQ(req[0].frame.data, bytes({PARAM_PIDON, c.pid[0], c.pid[1], c.pid[2], 0, 0, 0, seq++}));
         EXPECT_EQ(ans[0].frame.id, PROTO_ID(PROTO_KIND_SENS1, 0));
         EXPECT_EQ(req[1].frame.id, PROTO_ID(PROTO_KIND_ACT0, 0));
-        EXPECT_EQ(req[1].frame.data, bytes({static_cast<uint8_t>(ACT0_PWM_ON | ACT0_FILTER_ON | c.type), 0, 0, 0, 0, 0,
-                                            0, seq++}));
+        EXPECT_EQ(req[1].frame.data,
+                  bytes({static_cast<uint8_t>(ACT0_PWM_ON | ACT0_FILTER_ON | c.type), 0, 0, 0, 0, 0, 0, seq++}));
         EXPECT_EQ(ans[1].frame.id, PROTO_ID(PROTO_KIND_SENS0, 0));
         EXPECT_LT(ans[0].cycle, req[1].cycle) << "packet 0 after packet 1's answer";
     }
@@ -172,9 +172,9 @@ TEST(MasterCommands, ApplyControlOnSendsPidFlagsThenTheControlType) {
 // The edges of the valid ranges are accepted.
 TEST(MasterCommands, RangeLimitsAreValid) {
     MasterBench b({.units = 8});
-    for (const Message &m : {Message{CMD_APPLYJOINT, 7, APPLY_POSITION, 90, 0xA6 /* -90 */, 0},
-                             Message{CMD_APPLYCONTROL, 7, CONTROL_ON, 3, 3, 3},
-                             Message{CMD_APPLYCONTROL, 7, CONTROL_KD, 255, 255, 255}}) {
+    for (const Message &m :
+         {Message{CMD_APPLYJOINT, 7, APPLY_POSITION, 90, 0xA6 /* -90 */, 0},
+          Message{CMD_APPLYCONTROL, 7, CONTROL_ON, 3, 3, 3}, Message{CMD_APPLYCONTROL, 7, CONTROL_KD, 255, 255, 255}}) {
         Exchange x = transact(b, m);
         EXPECT_EQ(x.reply, with_code(m, MESSAGE_SUCESS)) << hex(m);
     }

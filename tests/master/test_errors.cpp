@@ -174,8 +174,8 @@ TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
 // restarted the receiver: a command sent slowly, a byte every 3 ms (one
 // byte per pass), is then answered.
 TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
-    MasterBench b({.units = 1, .pc_baud = 0,
-                   .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
+    MasterBench b(
+        {.units = 1, .pc_baud = 0, .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
     b.run_until(kStartCycle);
     uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
     ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 4 * kFrameTcy));
@@ -204,9 +204,9 @@ TEST(MasterErrors, BusOffDuringARequestIsReportedOnceTheModuleIsBack) {
     MasterBench b;
     b.run_until(kStartCycle);
     const uint64_t noise_end = kStartCycle + 3 * kTcyPerMs;
-    b.bus().add_fault(can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" +
-                                       std::to_string(b.master().can().to_ns(kStartCycle)) + "ns:to=" +
-                                       std::to_string(b.master().can().to_ns(noise_end)) + "ns"));
+    b.bus().add_fault(
+        can::parse_fault("bitflip:p=0.1:seed=7:node=0:from=" + std::to_string(b.master().can().to_ns(kStartCycle)) +
+                         "ns:to=" + std::to_string(b.master().can().to_ns(noise_end)) + "ns"));
     Exchange x = transact(b, {CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0});
     EXPECT_EQ(x.reply[MSG_CODE], CMD_READJOINT) << hex(x.reply);
     std::vector<BusFrame> sent = b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 0));

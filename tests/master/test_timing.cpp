@@ -25,9 +25,7 @@ constexpr uint64_t kLocalReplyMin = kFrameTcy - kRcifBeforeEnd; // 5 242
 
 // SOF to the receivers' valid instant (the 6th EOF bit, decisions B11):
 // the frame's bits but the last EOF bit.
-uint64_t delivery_tcy(const can::Frame &f) {
-    return static_cast<uint64_t>(can::frame_length_bits(f) - 1) * kCanBitTcy;
-}
+uint64_t delivery_tcy(const can::Frame &f) { return static_cast<uint64_t>(can::frame_length_bits(f) - 1) * kCanBitTcy; }
 
 } // namespace
 
@@ -50,7 +48,7 @@ TEST(MasterTiming, RoundTripOfEachCommand) {
         {{CMD_APPLYCONTROL, 0, CONTROL_KP, 8, 8, 8}, 10146, 1045},
         {{CMD_APPLYCONTROL, 0, CONTROL_ON, 1, 1, 1}, 15044, 1218},
         {{CMD_APPLYJOINT, 9, APPLY_POSITION, 0, 0, 0}, 5694, 457}, // MESSAGE_INVREQ
-        {{0x44, 0, 0, 0, 0, 0}, 5708, 471},                       // unknown: MESSAGE_RXERROR
+        {{0x44, 0, 0, 0, 0, 0}, 5708, 471},                        // unknown: MESSAGE_RXERROR
     };
     for (const Case &c : cases) {
         MasterBench b;
@@ -111,9 +109,9 @@ Message expected_reply(const Message &c, const can::Frame &answer) {
     const auto &d = answer.data;
     uint8_t scu = c[MSG_SCU];
     if (c[MSG_CODE] == CMD_READSPECIAL)
-        return {CMD_READSPECIAL, scu, d[SENS1_SPECIAL(0)], d[SENS1_SPECIAL(1)], d[SENS1_SPECIAL(2)],
+        return {CMD_READSPECIAL,    scu, d[SENS1_SPECIAL(0)], d[SENS1_SPECIAL(1)], d[SENS1_SPECIAL(2)],
                 d[SENS1_SPECIAL(3)]};
-    uint8_t first = c[MSG_PARAM] == JOINT_VELOCITY ? SENS1_VEL(0)
+    uint8_t first = c[MSG_PARAM] == JOINT_VELOCITY   ? SENS1_VEL(0)
                     : c[MSG_PARAM] == JOINT_POSITION ? SENS0_POS(0)
                                                      : SENS0_CURRENT(0);
     return {CMD_READJOINT, 0, 0, d[first], d[first + 1], d[first + 2]};

@@ -81,7 +81,8 @@ TEST(Leg, HipHoldsAgainstGravityWithItsDroop) {
     Rig r;
     r.frames(0, 100, 1750, 1500);
     double a = r.hip.angle_deg(100 * kFrame), b = r.knee.angle_deg(100 * kFrame);
-    Eigen::Vector2d droop = -Leg::gravity_torques(LegSpec{}, deg(a, b)) / r.hip.stall_newton_metres() * (60 / 0.23) * 0.075;
+    Eigen::Vector2d droop =
+        -Leg::gravity_torques(LegSpec{}, deg(a, b)) / r.hip.stall_newton_metres() * (60 / 0.23) * 0.075;
     EXPECT_GT(45 - a, 5);
     EXPECT_NEAR(45 - a, droop(0), 0.5);
     EXPECT_NEAR(0 - b, droop(1), 0.5); // the shank's weight on the knee

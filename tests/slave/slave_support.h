@@ -4,8 +4,8 @@
 // recorded pin edges.
 #pragma once
 
-#include "io/recorder.h"
 #include "boards/slave_rig.h"
+#include "io/recorder.h"
 
 #include "protocol.h"
 #include "slave_pins.h"
@@ -17,15 +17,13 @@
 
 namespace pic18::test {
 
-constexpr uint64_t kTcyPerMs = 10000;          // 40 MHz
-constexpr uint64_t kPeriodTcy = 200000;        // 20 ms
+constexpr uint64_t kTcyPerMs = 10000;   // 40 MHz
+constexpr uint64_t kPeriodTcy = 200000; // 20 ms
 constexpr uint8_t kOpenLoop = ACT0_PWM_ON | ACT0_FILTER_ON | NO_CONTROL;
 // Calibration: first packet, 2 s settling, 25 periods of samples.
 constexpr double kCalibratedMs = 2700;
 
-inline std::string firmware_path(const std::string &name) {
-    return std::string(FIRMWARE_DIR) + "/" + name + ".so";
-}
+inline std::string firmware_path(const std::string &name) { return std::string(FIRMWARE_DIR) + "/" + name + ".so"; }
 
 inline SlaveRigConfig rig_config(const std::string &firmware, std::array<double, 3> initial = {0, 0, 0}) {
     SlaveRigConfig c;

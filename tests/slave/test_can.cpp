@@ -14,14 +14,14 @@ TEST(SlaveCan, AnswersOnlyItsOwnPacketsEachWithItsSensorPacket) {
     c.leg = true;
     SlaveRig rig(c);
     MasterStandin &master = rig.master();
-    master.actuate(0, 5, kOpenLoop, {0, 0, 0});                        // seq 0
-    master.actuate(0, 3, kOpenLoop, {10, 10, 10});                     // seq 1, another SCU
+    master.actuate(0, 5, kOpenLoop, {0, 0, 0});    // seq 0
+    master.actuate(0, 3, kOpenLoop, {10, 10, 10}); // seq 1, another SCU
     rig.run_for_ms(kCalibratedMs);
     rig.set_foot_forces(rig.now(), {10, 0, 0, 0});
     rig.run_for_ms(100);
-    master.set_param(rig.now(), 5, PARAM_KP, {16, 16, 16});            // seq 2
-    master.set_param(rig.now(), 4, PARAM_KP, {16, 16, 16});            // seq 3, another SCU
-    master.actuate(rig.now(), 5, kOpenLoop, {0, 0, 0});                // seq 4
+    master.set_param(rig.now(), 5, PARAM_KP, {16, 16, 16}); // seq 2
+    master.set_param(rig.now(), 4, PARAM_KP, {16, 16, 16}); // seq 3, another SCU
+    master.actuate(rig.now(), 5, kOpenLoop, {0, 0, 0});     // seq 4
     rig.run_for_ms(5);
 
     ASSERT_EQ(master.sensor0().size(), 2u);
@@ -56,8 +56,8 @@ TEST(SlaveCan, ErrorPassiveIsReportedOnceTheBusIsBack) {
     while (master.sent_frames() == sent)
         rig.run_until(rig.now() + 10); // the request delivered, the reply not yet started
     uint64_t from_ns = rig.mcu().can().to_ns(rig.now());
-    rig.bus().add_fault(can::parse_fault("noack:from=" + std::to_string(from_ns) + "ns:to=" +
-                                         std::to_string(from_ns + 10'000'000) + "ns"));
+    rig.bus().add_fault(can::parse_fault("noack:from=" + std::to_string(from_ns) +
+                                         "ns:to=" + std::to_string(from_ns + 10'000'000) + "ns"));
     rig.run_for_ms(40);
     EXPECT_GE(rig.mcu().can().counters().tec, 120) << "16 ACK errors, then one success";
     const std::size_t replies = master.sensor0().size();

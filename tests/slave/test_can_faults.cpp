@@ -18,10 +18,10 @@ using namespace pic18::test;
 
 namespace {
 
-constexpr int kSlave = 0;                        // node numbers on the rig's bus (B8)
-constexpr uint64_t kBitTcy = 10;                 // 1 Mbit/s at 40 MHz
+constexpr int kSlave = 0;        // node numbers on the rig's bus (B8)
+constexpr uint64_t kBitTcy = 10; // 1 Mbit/s at 40 MHz
 constexpr uint64_t kRecoveryTcy = 128 * 11 * kBitTcy;
-constexpr uint64_t kNoiseTcy = 12000;            // 1.2 ms: past bus-off, ends before recovery
+constexpr uint64_t kNoiseTcy = 12000; // 1.2 ms: past bus-off, ends before recovery
 const std::array<int, 3> kPose{30, -45, 20};
 // The master's polls: this far before a rise, so that the slave's answer
 // and what a fault does to it fall before the main loop's checkCan.
@@ -62,7 +62,8 @@ struct FaultBench {
     }
     uint64_t poll_cycle(int k) const { return origin + static_cast<uint64_t>(k) * kPeriodTcy - kPollLeadTcy; }
     // Polls k = polls.. up to `until`, stepping one bus bit and calling `watch`.
-    void run_polling(uint64_t until, const std::function<void()> &watch = [] {}) {
+    void run_polling(
+        uint64_t until, const std::function<void()> &watch = [] {}) {
         while (rig.now() < until) {
             if (rig.now() >= poll_cycle(polls + 1)) {
                 if (!skipped.count(polls + 1))
@@ -216,9 +217,9 @@ TEST(SlaveCanFaults, BusOffAfterErrorPassiveIsStillReported) {
     ASSERT_GT(w.passive, first);
     ASSERT_GT(w.bus_off, second);
     std::vector<Pulse> passes = pulses_from(b.busy, w.bus_off - kPeriodTcy);
-    EXPECT_TRUE(std::any_of(passes.begin(), passes.end(),
-                            [&](const Pulse &p) { return p.fall > w.bus_off && p.fall < w.active_again; }))
-        << "checkCan ran in bus-off";
+    EXPECT_TRUE(std::any_of(passes.begin(), passes.end(), [&](const Pulse &p) {
+        return p.fall > w.bus_off && p.fall < w.active_again;
+    })) << "checkCan ran in bus-off";
     const SensorPacket0 *passive = b.answer(5), *next = b.answer(7), *later = b.answer(8);
     ASSERT_NE(passive, nullptr);
     EXPECT_FALSE(passive->state & STATE_CAN_ERROR) << "built before the errors";
@@ -334,8 +335,8 @@ TEST(SlaveCanFaults, BabblingNodeSilencesTheSlaveWithoutAnyErrorCounted) {
 TEST(SlaveCanFaults, DisconnectedSlaveLeavesTheMasterErrorPassive) {
     FaultBench b;
     uint64_t start = b.origin + 2 * kPeriodTcy, end = start + 100 * kTcyPerMs;
-    b.rig.bus().add_fault(can::parse_fault("disconnect:node=0:from=" + ns_spec(b.rig, start) +
-                                           ":to=" + ns_spec(b.rig, end)));
+    b.rig.bus().add_fault(
+        can::parse_fault("disconnect:node=0:from=" + ns_spec(b.rig, start) + ":to=" + ns_spec(b.rig, end)));
     MasterStandin &m = b.rig.master();
     int worst_master_tec = 0, tec_at_start = -1;
     bool slave_counted = false;

@@ -46,7 +46,7 @@ uint16_t code(double v) { return static_cast<uint16_t>(std::floor(v / 5.0 * 1024
 // RC oscillator (TAD 4 us).  TADs under 1.6 us still convert and are counted.
 TEST(Adc, GoToAdifIsTwelveTadForEveryAdcsSetting) {
     struct Setting {
-        uint8_t adcs; // ADCS2:ADCS1:ADCS0
+        uint8_t adcs;  // ADCS2:ADCS1:ADCS0
         unsigned tosc; // 0: RC
     };
     const Setting settings[] = {{0, 2}, {4, 4}, {1, 8}, {5, 16}, {2, 32}, {6, 64}, {3, 0}, {7, 0}};
@@ -155,13 +155,13 @@ TEST(Adc, PcfgChoosesAnalogPinsWhichReadZero) {
 TEST(Adc, ReferencesFromAn3AndAn2) {
     Mcu m(bare_config());
     m.an(0).drive(0, 2.0, 100);
-    m.an(3).drive(0, 3.0, 100); // VREF+
-    m.an(2).drive(0, 1.0, 100); // VREF-
+    m.an(3).drive(0, 3.0, 100);                                  // VREF+
+    m.an(2).drive(0, 1.0, 100);                                  // VREF-
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified | 0x08); // PCFG=1000: AN3/AN2 references
     write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
     EXPECT_EQ(convert_at(m, 2000), 512);
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified | 0x01); // VREF+ = AN3, VREF- = VSS
-    EXPECT_EQ(convert_at(m, 3000), 682);                        // 2/3 of 1024
+    EXPECT_EQ(convert_at(m, 3000), 682);                         // 2/3 of 1024
     m.adc().set_supply(4.0, 0.0);
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified); // VDD/VSS
     EXPECT_EQ(convert_at(m, 4000), 512);
@@ -224,7 +224,8 @@ TEST(Adc, ContinuousInputIsFollowedWithTheRcLag) {
     const double rs = 10000;
     const double slope = 1e-4; // V per Tcy
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
-    m.an(0).drive(0, [=](uint64_t c) { return slope * static_cast<double>(c); }, rs);
+    m.an(0).drive(
+        0, [=](uint64_t c) { return slope * static_cast<double>(c); }, rs);
     write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
     m.run_until(30000);
     EXPECT_NEAR(m.adc().hold_voltage(), 1e-4 * (30000 - 21.6), 1e-6); // 2.99784 V
@@ -242,7 +243,8 @@ TEST(Adc, CurvedInputIsFollowedLikeAFineIntegration) {
     const double period = 200; // Tcy
     auto wave = [=](double c) { return 2.5 + 2.0 * std::sin(2 * M_PI * c / period); };
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
-    m.an(0).drive(0, [=](uint64_t c) { return wave(static_cast<double>(c)); }, rs);
+    m.an(0).drive(
+        0, [=](uint64_t c) { return wave(static_cast<double>(c)); }, rs);
     write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
     const uint64_t end = 1037;
     m.run_until(end);

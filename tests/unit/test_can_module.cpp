@@ -283,9 +283,9 @@ TEST(CanModule, WindowMapsTheSelectedBufferAt0xF60) {
 TEST(CanModule, IcodeShowsTheHighestPriorityEnabledSource) {
     Net n(1);
     n.write(0, sfr::PIE3, 0xFF);
-    const std::pair<uint8_t, uint8_t> kOrder[] = {
-        {b::PIR3::ERRIF, 1}, {b::PIR3::TXB2IF, 2}, {b::PIR3::TXB1IF, 3}, {b::PIR3::TXB0IF, 4},
-        {b::PIR3::RXB1IF, 5}, {b::PIR3::RXB0IF, 6}, {b::PIR3::WAKIF, 7}};
+    const std::pair<uint8_t, uint8_t> kOrder[] = {{b::PIR3::ERRIF, 1},  {b::PIR3::TXB2IF, 2}, {b::PIR3::TXB1IF, 3},
+                                                  {b::PIR3::TXB0IF, 4}, {b::PIR3::RXB1IF, 5}, {b::PIR3::RXB0IF, 6},
+                                                  {b::PIR3::WAKIF, 7}};
     uint8_t all = 0;
     for (auto [bit, code] : kOrder)
         all |= static_cast<uint8_t>(1u << bit);
@@ -330,14 +330,14 @@ TEST(CanModule, FiltersAndMasksAcceptExactlyWhatTheyShould) {
         int filhit;
     };
     const Case kCases[] = {
-        {0x123, false, 0, 0}, {0x122, false, -1, 0}, {0x2F0, false, 1, 2}, {0x2F1, false, -1, 0},
+        {0x123, false, 0, 0},     {0x122, false, -1, 0},     {0x2F0, false, 1, 2}, {0x2F1, false, -1, 0},
         {0x1ABCDE55, true, 1, 3}, {0x1ABCDF55, true, -1, 0}, {0x123, true, -1, 0}, {0x7FF, false, 1, 4},
     };
     uint64_t t = 1000;
     for (const Case &c : kCases) {
         n.write(0, sfr::TXB0SIDH, static_cast<uint8_t>((c.ext ? c.id >> 18 : c.id) >> 3));
-        n.write(0, sfr::TXB0SIDL, static_cast<uint8_t>(((c.ext ? c.id >> 18 : c.id) & 7) << 5 |
-                                                      (c.ext ? 8 | (c.id >> 16 & 3) : 0)));
+        n.write(0, sfr::TXB0SIDL,
+                static_cast<uint8_t>(((c.ext ? c.id >> 18 : c.id) & 7) << 5 | (c.ext ? 8 | (c.id >> 16 & 3) : 0)));
         n.write(0, sfr::TXB0EIDH, static_cast<uint8_t>(c.id >> 8));
         n.write(0, sfr::TXB0EIDL, static_cast<uint8_t>(c.id));
         n.write(0, sfr::TXB0DLC, 0);

@@ -99,7 +99,10 @@ TEST(SfrBus, PeripheralSetsReadOnlyAndClearOnlyBits) {
 TEST(SfrBus, PreWriteSeesOldAndNewBeforeTheStoreWriteAfter) {
     SfrBus bus;
     Owner o{&bus};
-    bus.define(&o, {{.addr = kReg, .reset = 0x81, .bits = rw(0x0F), .write = wr<&Owner::after>,
+    bus.define(&o, {{.addr = kReg,
+                     .reset = 0x81,
+                     .bits = rw(0x0F),
+                     .write = wr<&Owner::after>,
                      .pre_write = pre<&Owner::before>}});
     bus.write(kReg, 0x7A);
     EXPECT_EQ(o.calls, (std::vector<std::string>{"pre_write", "write"}));
@@ -118,7 +121,10 @@ TEST(SfrBus, PreWriteDecidesTheStoredValue) {
     SfrBus bus;
     Owner o{&bus};
     o.veto = true;
-    bus.define(&o, {{.addr = kReg, .reset = 0x12, .bits = rw(0xFF), .write = wr<&Owner::after>,
+    bus.define(&o, {{.addr = kReg,
+                     .reset = 0x12,
+                     .bits = rw(0xFF),
+                     .write = wr<&Owner::after>,
                      .pre_write = pre<&Owner::before>}});
     bus.write(kReg, 0x34);
     EXPECT_EQ(bus.read(kReg), 0x12);

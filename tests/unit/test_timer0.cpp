@@ -67,12 +67,12 @@ TEST(Timer0, SixteenBitBufferedReadAndWrite) {
     write_at(m, 10, sfr::T0CON, 0x80 | kNoPrescaler); // on, 16-bit, internal, 1:1
     write_at(m, 20, sfr::TMR0H, 0x12);
     EXPECT_EQ(m.timer0().count() >> 8, 0); // TMR0H alone is only the buffer
-    write_at(m, 21, sfr::TMR0L, 0xF0);   // loads 0x12F0
+    write_at(m, 21, sfr::TMR0L, 0xF0);     // loads 0x12F0
     EXPECT_EQ(m.timer0().count(), 0x12F0);
     // Read at 0x12FF + some: the high byte is latched by the TMR0L read.
     uint8_t low = read_at(m, 21 + 2 + 0x0F, sfr::TMR0L);
     EXPECT_EQ(low, 0xFF);
-    m.run_until(21 + 2 + 0x0F + 40); // the counter moves on to 0x1327
+    m.run_until(21 + 2 + 0x0F + 40);           // the counter moves on to 0x1327
     EXPECT_EQ(m.bus().read(sfr::TMR0H), 0x12); // still the value latched with 0xFF
     EXPECT_EQ(m.bus().read(sfr::TMR0L), 0x27);
     EXPECT_EQ(m.bus().read(sfr::TMR0H), 0x13);

@@ -8,7 +8,7 @@ namespace b = pic18::bits;
 
 namespace {
 
-constexpr uint8_t kOn = 0x01;   // TMR1ON, internal clock, 1:1
+constexpr uint8_t kOn = 0x01; // TMR1ON, internal clock, 1:1
 constexpr uint8_t kRd16 = 0x80;
 constexpr uint8_t kExternal = 0x02; // TMR1CS
 constexpr uint8_t kOsc = 0x08;      // T1OSCEN

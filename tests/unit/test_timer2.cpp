@@ -79,7 +79,7 @@ TEST(Timer2, Tmr2WriteClearsPrescalerAndPostscaler) {
 TEST(Timer2, T2conWriteClearsPostscaler) {
     Mcu m(bare_config());
     write_at(m, 5, sfr::PR2, 9);
-    write_at(m, 10, sfr::T2CON, t2con(0, 4)); // 1:1, 1:4: flag every 40
+    write_at(m, 10, sfr::T2CON, t2con(0, 4));      // 1:1, 1:4: flag every 40
     write_at(m, 10 + 35, sfr::T2CON, t2con(0, 4)); // TMR2 = 5, postscaler back to 0
     uint64_t w = 10 + 35;
     EXPECT_EQ(first_flag_cycle(m, w, w + 5 + 40), w + 5 + 30);

@@ -52,9 +52,14 @@ TEST(Usart, ResetState) {
 
 TEST(Usart, BitTimeFromSpbrgAndBrgh) {
     Mcu m(bare_config());
-    struct Case { uint8_t spbrg; bool brgh; uint64_t tcy; };
+    struct Case {
+        uint8_t spbrg;
+        bool brgh;
+        uint64_t tcy;
+    };
     // 40 MHz: 9615 Bd, 113636 Bd, 19231 Bd, and the fastest rate, Fosc/16.
-    for (Case c : {Case{64, false, 1040}, Case{21, true, 88}, Case{129, true, 520}, Case{0, true, 4}, Case{255, false, 4096}}) {
+    for (Case c :
+         {Case{64, false, 1040}, Case{21, true, 88}, Case{129, true, 520}, Case{0, true, 4}, Case{255, false, 4096}}) {
         m.bus().write(sfr::SPBRG, c.spbrg);
         m.bus().write(sfr::TXSTA, c.brgh ? kBrgh : 0);
         EXPECT_EQ(m.usart().bit_cycles(), c.tcy) << int(c.spbrg) << " BRGH " << c.brgh;
@@ -427,8 +432,8 @@ TEST(Usart, StopBitIsVotedAndOnlyTheMiddleSamplesCount) {
     Mcu m(bare_config());
     receiver(m, false);
     uint64_t start = 200;
-    for (Case c : {Case{0b001, false}, Case{0b010, false}, Case{0b100, false}, Case{0b011, true},
-                   Case{0b101, true}, Case{0b110, true}, Case{0b111, true}}) {
+    for (Case c : {Case{0b001, false}, Case{0b010, false}, Case{0b100, false}, Case{0b011, true}, Case{0b101, true},
+                   Case{0b110, true}, Case{0b111, true}}) {
         RxWave w{kRxBit, {}};
         w.frame(start, 0x5A);
         uint64_t stop = start + 9 * kRxBit;
@@ -476,7 +481,7 @@ TEST(Usart, StartBitNotLowAtItsMiddleIsRejected) {
 
         const uint64_t t = s + 100 + 12 * kRxBit;
         RxWave g{kRxBit, {}};
-        g.pulse(t, t + 5 * kSixteenth, false);              // all three samples high: rejected
+        g.pulse(t, t + 5 * kSixteenth, false);               // all three samples high: rejected
         g.pulse(t + 2 * kRxBit, t + 2 * kRxBit + 85, false); // the 7th and 8th low: a start bit
         g.play(m, t + 2 * kRxBit + 11 * kRxBit);
         EXPECT_EQ(drain(m), std::vector<uint8_t>{0xFF}) << "BRGH " << brgh;

@@ -23,7 +23,9 @@ EXPORT volatile uint8_t __pic18_sfr[PIC18_DATA_SIZE];
 
 uint8_t __pic18_sfr_read(uint16_t addr) { return __pic18_rt_area.rt->read(__pic18_rt_area.rt->ctx, addr); }
 
-void __pic18_sfr_write(uint16_t addr, uint8_t value) { __pic18_rt_area.rt->write(__pic18_rt_area.rt->ctx, addr, value); }
+void __pic18_sfr_write(uint16_t addr, uint8_t value) {
+    __pic18_rt_area.rt->write(__pic18_rt_area.rt->ctx, addr, value);
+}
 
 void __pic18_sync(void) { __pic18_rt_area.rt->sync(__pic18_rt_area.rt->ctx); }
 
@@ -47,7 +49,7 @@ static void check_sfr(long off, uint32_t size) {
 static void check_host_pointer(const volatile void *p) {
     if ((uintptr_t)p < 0x10000u)
         __pic18_rt_area.rt->fault(__pic18_rt_area.rt->ctx, "access through a pointer made from a PIC18 data address: "
-                                           "take the address of the register by name (&PORTB) instead");
+                                                           "take the address of the register by name (&PORTB) instead");
 }
 
 /* Multi-byte SFR accesses go low byte first on reads and high byte first on

@@ -260,7 +260,7 @@ uint64_t CostModel::gep(const Instruction &I) const {
         if (isa<Constant>(It.getOperand()))
             continue;
         uint64_t Size = DL.getTypeAllocSize(It.getIndexedType()).getFixedSize();
-        uint64_t Scale = Size <= 1          ? 0
+        uint64_t Scale = Size <= 1             ? 0
                          : isPowerOf2_64(Size) ? Table.byWidth("shift", 16) * Log2_64(Size)
                                                : Table.byWidth("mul", 16);
         Sum += Table.byWidth("add", 16) + Scale;

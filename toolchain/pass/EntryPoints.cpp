@@ -41,8 +41,7 @@ Function **slotFor(Interrupts &Found, Function &F, StringRef Priority) {
 
 void addInterrupt(Interrupts &Found, Function &F, StringRef Priority) {
     if (!F.getReturnType()->isVoidTy() || !F.arg_empty())
-        return reportError(F, "interrupt function with parameters or a return value",
-                           "an ISR must be 'void f(void)'");
+        return reportError(F, "interrupt function with parameters or a return value", "an ISR must be 'void f(void)'");
     Function **Slot = slotFor(Found, F, Priority);
     if (!Slot || *Slot == &F)
         return;

@@ -14,10 +14,10 @@ namespace {
 
 // What ends, signals or replaces the process, or writes to its console.
 constexpr const char *Forbidden[] = {
-    "exit",    "_exit",   "_Exit", "quick_exit", "abort",   "atexit",  "at_quick_exit", "raise",
-    "signal",  "kill",    "system", "fork",      "execv",   "execve",  "execvp",        "execl",
-    "puts",    "printf",  "vprintf", "putchar",  "fputs",   "fputc",   "putc",          "fprintf",
-    "vfprintf", "fwrite", "perror", "write",     "getchar", "gets",    "scanf",         "fflush",
+    "exit",     "_exit",  "_Exit",   "quick_exit", "abort",   "atexit", "at_quick_exit", "raise",
+    "signal",   "kill",   "system",  "fork",       "execv",   "execve", "execvp",        "execl",
+    "puts",     "printf", "vprintf", "putchar",    "fputs",   "fputc",  "putc",          "fprintf",
+    "vfprintf", "fwrite", "perror",  "write",      "getchar", "gets",   "scanf",         "fflush",
 };
 
 } // namespace

@@ -25,8 +25,7 @@ cl::opt<std::string> ProfileOption("pic18-profile", cl::init("xc8-pro"),
                                    cl::desc("PIC18 cost profile: a table in " PIC18_COST_DIR));
 cl::opt<std::string> OverlayOption("pic18-cost-table", cl::value_desc("file"),
                                    cl::desc("cost table entries that replace or extend the profile's"));
-cl::opt<bool> ExplainOption("pic18-explain-costs",
-                            cl::desc("print every instruction's cost in Tcy to standard error"));
+cl::opt<bool> ExplainOption("pic18-explain-costs", cl::desc("print every instruction's cost in Tcy to standard error"));
 
 Expected<CostTable> loadCostTable() {
     Expected<CostTable> Table = CostTable::loadProfile(PIC18_COST_DIR, ProfileOption);
@@ -77,14 +76,14 @@ struct Pic18Pass : PassInfoMixin<Pic18Pass> {
 };
 
 void registerCallbacks(PassBuilder &PB) {
-    PB.registerOptimizerLastEPCallback(
-        [](ModulePassManager &MPM, OptimizationLevel) { MPM.addPass(Pic18Pass()); });
-    PB.registerPipelineParsingCallback([](StringRef Name, ModulePassManager &MPM, ArrayRef<PassBuilder::PipelineElement>) {
-        if (Name != "pic18")
-            return false;
-        MPM.addPass(Pic18Pass());
-        return true;
-    });
+    PB.registerOptimizerLastEPCallback([](ModulePassManager &MPM, OptimizationLevel) { MPM.addPass(Pic18Pass()); });
+    PB.registerPipelineParsingCallback(
+        [](StringRef Name, ModulePassManager &MPM, ArrayRef<PassBuilder::PipelineElement>) {
+            if (Name != "pic18")
+                return false;
+            MPM.addPass(Pic18Pass());
+            return true;
+        });
 }
 
 } // namespace

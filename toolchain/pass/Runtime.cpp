@@ -83,8 +83,8 @@ FunctionCallee Runtime::sync() {
 }
 
 FunctionCallee Runtime::spin() {
-    Type *Desc = PointerType::getUnqual(StructType::get(Ctx, {Type::getInt32Ty(Ctx), Type::getInt32Ty(Ctx),
-                                                                 PointerType::getUnqual(Type::getInt16Ty(Ctx))}));
+    Type *Desc = PointerType::getUnqual(StructType::get(
+        Ctx, {Type::getInt32Ty(Ctx), Type::getInt32Ty(Ctx), PointerType::getUnqual(Type::getInt16Ty(Ctx))}));
     return declare("__pic18_spin", FunctionType::get(Type::getVoidTy(Ctx), {Desc}, false));
 }
 
@@ -95,9 +95,9 @@ Constant *Runtime::clockField(unsigned Index) {
     if (auto *GV = dyn_cast<GlobalVariable>(Clock); GV && GV->isDeclaration())
         GV->setVisibility(GlobalValue::ProtectedVisibility); // dso_local: RIP-relative, still exported
     Constant *Typed = ConstantExpr::getPointerCast(Clock, PointerType::getUnqual(ClockTy));
-    return ConstantExpr::getInBoundsGetElementPtr(
-        ClockTy, Typed, ArrayRef<Constant *>{ConstantInt::get(Type::getInt32Ty(Ctx), 0),
-                                              ConstantInt::get(Type::getInt32Ty(Ctx), Index)});
+    return ConstantExpr::getInBoundsGetElementPtr(ClockTy, Typed,
+                                                  ArrayRef<Constant *>{ConstantInt::get(Type::getInt32Ty(Ctx), 0),
+                                                                       ConstantInt::get(Type::getInt32Ty(Ctx), Index)});
 }
 
 Constant *Runtime::cycles() { return clockField(0); }
@@ -109,14 +109,14 @@ GlobalVariable *Runtime::spinLoop(uint32_t IterCost, ArrayRef<uint16_t> SfrReads
     Constant *Reads = ConstantPointerNull::get(ReadsPtrTy);
     if (!SfrReads.empty()) {
         Constant *Array = ConstantDataArray::get(Ctx, SfrReads);
-        auto *GV = new GlobalVariable(M, Array->getType(), true, GlobalValue::PrivateLinkage, Array,
-                                      "__pic18_spin_reads");
+        auto *GV =
+            new GlobalVariable(M, Array->getType(), true, GlobalValue::PrivateLinkage, Array, "__pic18_spin_reads");
         GV->setUnnamedAddr(GlobalValue::UnnamedAddr::Global);
         Reads = ConstantExpr::getPointerCast(GV, ReadsPtrTy);
     }
     auto *DescTy = StructType::get(Ctx, {I32, I32, ReadsPtrTy});
-    Constant *Desc = ConstantStruct::get(
-        DescTy, {ConstantInt::get(I32, IterCost), ConstantInt::get(I32, SfrReads.size()), Reads});
+    Constant *Desc =
+        ConstantStruct::get(DescTy, {ConstantInt::get(I32, IterCost), ConstantInt::get(I32, SfrReads.size()), Reads});
     return new GlobalVariable(M, DescTy, true, GlobalValue::PrivateLinkage, Desc, "__pic18_spin_loop");
 }
 

@@ -171,8 +171,8 @@ void SfrLowering::lowerSfrAccess(Instruction &I, Value *Ptr, Type *Ty) {
 void SfrLowering::lowerDynAccess(Instruction &I, Value *Ptr, Type *Ty) {
     const DataLayout &DL = I.getModule()->getDataLayout();
     uint64_t Size = DL.getTypeStoreSize(Ty);
-    bool Scalar = (Ty->isIntegerTy() && Ty->getIntegerBitWidth() == Size * 8) || Ty->isPointerTy() ||
-                  Ty->isFloatTy() || Ty->isDoubleTy();
+    bool Scalar = (Ty->isIntegerTy() && Ty->getIntegerBitWidth() == Size * 8) || Ty->isPointerTy() || Ty->isFloatTy() ||
+                  Ty->isDoubleTy();
     if (!Scalar || !(Size == 1 || Size == 2 || Size == 4 || Size == 8)) {
         return reportError(I, "volatile access of type '" + typeName(Ty) + "' through a pointer",
                            "only 1, 2, 4 and 8-byte integers, pointers, float and double are supported");
@@ -185,8 +185,8 @@ void SfrLowering::lowerDynAccess(Instruction &I, Value *Ptr, Type *Ty) {
         I.replaceAllUsesWith(Ty->isPointerTy() ? B.CreateIntToPtr(Loaded, Ty) : B.CreateBitCast(Loaded, Ty));
     } else {
         Value *V = cast<StoreInst>(I).getValueOperand();
-        Value *Raw64 = B.CreateZExt(Ty->isPointerTy() ? B.CreatePtrToInt(V, Bits) : B.CreateBitCast(V, Bits),
-                                    B.getInt64Ty());
+        Value *Raw64 =
+            B.CreateZExt(Ty->isPointerTy() ? B.CreatePtrToInt(V, Bits) : B.CreateBitCast(V, Bits), B.getInt64Ty());
         B.CreateCall(Rt.dynStore(), {Raw, Raw64, B.getInt32(Size)});
     }
     I.eraseFromParent();

@@ -101,9 +101,7 @@ Optional<SpinLoop> analyse(Loop &L, LoopInfo &LI, const CostModel &Costs) {
 
 } // namespace
 
-bool isSideEffectFree(const BasicBlock &BB) {
-    return all_of(BB, isPure);
-}
+bool isSideEffectFree(const BasicBlock &BB) { return all_of(BB, isPure); }
 
 SpinLoops findSpinLoops(Function &F, const CostModel &Costs, Runtime &Rt) {
     DominatorTree DT(F);

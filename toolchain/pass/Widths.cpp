@@ -22,8 +22,8 @@ unsigned bitsOf(const Value &V) { return V.getType()->getScalarSizeInBits(); }
 } // namespace
 
 Widths::Widths(Function &F)
-    : DT(F), LI(DT), AC(F), TLII(Triple(F.getParent()->getTargetTriple())), TLI(TLII, &F),
-      SE(F, TLI, AC, DT, LI), DB(F, AC, DT), DL(F.getParent()->getDataLayout()) {}
+    : DT(F), LI(DT), AC(F), TLII(Triple(F.getParent()->getTargetTriple())), TLI(TLII, &F), SE(F, TLI, AC, DT, LI),
+      DB(F, AC, DT), DL(F.getParent()->getDataLayout()) {}
 
 // The fewest bits that hold V's value read as unsigned, as signed, or the
 // better of the two, from what is known of its bits and, for loop counters,
@@ -100,19 +100,16 @@ unsigned Widths::ofResult(const Instruction &I) const {
         return std::min(Bits, Operand);
     }
     case Instruction::UDiv:
-    case Instruction::URem:
-        return std::min(Bits, operands(I, Reading::Unsigned));
+    case Instruction::URem: return std::min(Bits, operands(I, Reading::Unsigned));
     case Instruction::SDiv:
-    case Instruction::SRem:
-        return std::min(Bits, operands(I, Reading::Signed));
+    case Instruction::SRem: return std::min(Bits, operands(I, Reading::Signed));
     case Instruction::ICmp: {
         auto P = cast<ICmpInst>(I).getPredicate();
         return operands(I, ICmpInst::isEquality(P) ? Reading::Either
                            : ICmpInst::isSigned(P) ? Reading::Signed
                                                    : Reading::Unsigned);
     }
-    default:
-        return std::min(Bits, demanded(I));
+    default: return std::min(Bits, demanded(I));
     }
 }
 
