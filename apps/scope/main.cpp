@@ -206,6 +206,8 @@ void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
     else
         std::printf("scope: board %s, %d units (SCU 0..%d), firmware %s\n", o.board.c_str(), b.units(), b.units() - 1,
                     o.firmware.c_str());
+    if (b.commanding())
+        std::printf("master: the C++ stand-in (boards/master_standin), not the master firmware\n");
     std::printf("simulated %llu Tcy = %.6f s at %g MHz\n", static_cast<unsigned long long>(end),
                 static_cast<double>(end) * static_cast<double>(tcy_ps) * 1e-12, b.rig().config().fosc_hz / 1e6);
     if (w.begin > 0 || w.end < end)
