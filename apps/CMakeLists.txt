@@ -6,3 +6,4 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(pic18sim)
 add_subdirectory(scope)
+add_subdirectory(phua-sim)

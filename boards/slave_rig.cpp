@@ -37,9 +37,7 @@ ServoSpec preset(const std::map<std::string, ServoSpec> &presets, const std::str
 // 0..units-1 and the master stand-in the last node (decisions B8, B21).
 SlaveRig::SlaveRig(SlaveRigConfig config) : config_(std::move(config)) {
     check(config_);
-    if (config_.presets_file.empty())
-        config_.presets_file = SERVO_PRESETS_FILE;
-    SlaveUnitSpec spec = unit_spec(config_.scu_id);
+    SlaveUnitSpec spec = slave_unit_spec(config_, config_.scu_id);
     auto image = FirmwareImage::load(config_.firmware);
     for (int i = 0; i < config_.units; ++i) {
         spec.scu_id = config_.scu_id + i;
@@ -52,15 +50,16 @@ SlaveRig::SlaveRig(SlaveRigConfig config) : config_(std::move(config)) {
 
 SlaveRig::~SlaveRig() = default;
 
-SlaveUnitSpec SlaveRig::unit_spec(int scu_id) const {
-    auto presets = load_servo_presets(config_.presets_file);
+SlaveUnitSpec slave_unit_spec(const SlaveRigConfig &config, int scu_id) {
+    std::string file = config.presets_file.empty() ? SERVO_PRESETS_FILE : config.presets_file;
+    auto presets = load_servo_presets(file);
     SlaveUnitSpec spec;
     spec.scu_id = scu_id;
     for (std::size_t i = 0; i < spec.servos.size(); ++i)
-        spec.servos[i] = preset(presets, config_.servos[i], config_.presets_file);
-    spec.leg = config_.leg;
-    spec.mux = config_.mux;
-    spec.initial_deg = config_.initial_deg;
+        spec.servos[i] = preset(presets, config.servos[i], file);
+    spec.leg = config.leg;
+    spec.mux = config.mux;
+    spec.initial_deg = config.initial_deg;
     return spec;
 }
 

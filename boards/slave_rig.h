@@ -32,6 +32,10 @@ struct SlaveRigConfig {
     std::array<double, 3> initial_deg{0, 0, 0}; // servo angles at power-on
 };
 
+// The board of unit `scu_id` as `config` describes it (its servo presets
+// looked up in its presets file); throws as SlaveRig's constructor does.
+SlaveUnitSpec slave_unit_spec(const SlaveRigConfig &config, int scu_id);
+
 class SlaveRig {
 public:
     static constexpr int kGroundedChannel = SlaveUnit::kGroundedChannel;
@@ -66,8 +70,6 @@ public:
     void run_for_ms(double ms);
 
 private:
-    SlaveUnitSpec unit_spec(int scu_id) const;
-
     SlaveRigConfig config_;
     System system_;
     std::vector<std::unique_ptr<SlaveUnit>> units_;

@@ -1,0 +1,227 @@
+// phua-sim: the PHUA robot's master and eight slave units on one command,
+// the master's USART on a pseudo-terminal (docs/phua-sim.md).
+#include "can/faults.h"
+#include "io/usart_pty.h"
+#include "io/vcd_stream.h"
+#include "phua-sim/monitor.h"
+#include "phua-sim/options.h"
+#include "phua-sim/summary.h"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+using namespace phua;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+void request_stop(int) { g_stop_requested = 1; }
+
+// SIGINT/SIGTERM end the run at the next step boundary, with its outputs.
+void stop_on_signals() {
+    struct sigaction sa {};
+    sa.sa_handler = request_stop;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+// Opened before the run, so an unwritable path is a usage error at once.
+std::unique_ptr<std::ofstream> open_output(const std::string &path) {
+    if (path.empty())
+        return nullptr;
+    auto f = std::make_unique<std::ofstream>(path, std::ios::binary);
+    if (!*f)
+        throw UsageError("cannot write " + path);
+    return f;
+}
+
+// The master's USART wired to a pseudo-terminal through a bit-level far
+// end at the firmware's own rate.
+struct PtyLink {
+    std::unique_ptr<pic18::UsartPty> pty;
+    std::unique_ptr<pic18::SerialLine> line;
+};
+
+PtyLink attach_pty(pic18::Robot &robot, const PhuaOptions &o) {
+    PtyLink link;
+    link.pty = std::make_unique<pic18::UsartPty>(o.pty_link);
+    link.line = std::make_unique<pic18::SerialLine>(robot.master(), *link.pty, pic18::SerialLineConfig{0, 8});
+    std::cerr << "phua-sim: master USART on " << link.pty->slave_name()
+              << (o.pty_link.empty() ? "" : " (" + o.pty_link + ")") << std::endl;
+    return link;
+}
+
+void add_faults(pic18::Robot &robot, const PhuaOptions &o) {
+    for (const std::string &spec : o.can_faults) {
+        try {
+            robot.bus().add_fault(can::parse_fault(spec));
+        } catch (const std::invalid_argument &e) {
+            throw UsageError("--can-fault " + spec + ": " + e.what());
+        }
+    }
+}
+
+pic18::Mcu &mcu_named(pic18::Robot &robot, const std::string &name) {
+    for (auto &m : robot.system().mcus())
+        if (m->name() == name)
+            return *m;
+    throw UsageError("--trace: no MCU " + name);
+}
+
+// The traced pins, written to the VCD step by step (bounded memory).
+struct Trace {
+    std::string path;
+    std::unique_ptr<std::ofstream> file; // before vcd: an unfinished stream finishes into it
+    std::vector<std::unique_ptr<pic18::EdgeRecorder>> recorders;
+    std::unique_ptr<pic18::VcdStream> vcd;
+
+    void advance(uint64_t cycle) {
+        vcd->write_before(cycle);
+        for (const auto &r : recorders)
+            r->discard_before(cycle);
+        check();
+    }
+    void finish(uint64_t end) {
+        vcd->finish(end);
+        file->flush();
+        check();
+    }
+    void check() const {
+        if (!*file)
+            throw pic18::SimError("error writing " + path);
+    }
+};
+
+std::unique_ptr<Trace> open_trace(pic18::Robot &robot, const PhuaOptions &o) {
+    if (o.vcd_path.empty())
+        return nullptr;
+    auto t = std::make_unique<Trace>();
+    t->path = o.vcd_path;
+    t->file = open_output(o.vcd_path);
+    std::vector<const pic18::EdgeRecorder *> wires;
+    for (const TracedPin &p : o.trace) {
+        t->recorders.push_back(
+            std::make_unique<pic18::EdgeRecorder>(mcu_named(robot, p.mcu).pin(p.pin), p.mcu + "_" + p.pin));
+        wires.push_back(t->recorders.back().get());
+    }
+    t->vcd = std::make_unique<pic18::VcdStream>(*t->file, robot.master().tcy_ps(), wires,
+                                                std::vector<const pic18::AnalogRecorder *>{});
+    return t;
+}
+
+uint64_t run_length(pic18::Robot &robot, const PhuaOptions &o) {
+    if (!o.seconds)
+        return UINT64_MAX; // until a signal
+    double tcy_s = static_cast<double>(robot.master().tcy_ps()) * 1e-12;
+    return static_cast<uint64_t>(std::max(1.0, std::round(*o.seconds / tcy_s)));
+}
+
+// A paced run sleeps in short steps, so that a signal stops it within 50 ms.
+void sleep_until_or_stopped(std::chrono::steady_clock::time_point when) {
+    constexpr auto kStep = std::chrono::milliseconds(50);
+    while (!g_stop_requested) {
+        auto now = std::chrono::steady_clock::now();
+        if (now >= when)
+            return;
+        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(when - now, kStep));
+    }
+}
+
+// Every MCU whose firmware faulted, one line each; true if any did.
+bool report_faults(pic18::Robot &robot) {
+    bool any = false;
+    for (const auto &m : robot.system().mcus())
+        if (const pic18::FirmwareFault *f = m->fault()) {
+            std::cerr << "phua-sim: " << f->what() << "\n";
+            any = true;
+        }
+    return any;
+}
+
+struct Run {
+    pic18::Robot &robot;
+    Monitor &monitor;
+    Trace *trace;
+    PtyLink &link;
+    double pace;
+};
+
+// Step by step (the legs' 1 ms): at each boundary every MCU is there, so
+// the meters and the trace take what came before it, bytes from the host
+// enter there, and a paced run sleeps there until the wall clock catches up.
+void run_steps(Run &r, uint64_t end, std::chrono::steady_clock::time_point t0) {
+    double tcy_s = static_cast<double>(r.robot.master().tcy_ps()) * 1e-12;
+    uint64_t step = r.robot.cycles_per_ms();
+    while (r.robot.now() < end && !g_stop_requested) {
+        uint64_t next = std::min(end, (r.robot.now() / step + 1) * step);
+        r.robot.run_until(next);
+        r.monitor.advance(next);
+        if (r.trace)
+            r.trace->advance(next);
+        r.link.pty->exchange(*r.link.line);
+        if (r.pace > 0)
+            sleep_until_or_stopped(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                            std::chrono::duration<double>(static_cast<double>(next) * tcy_s / r.pace)));
+    }
+}
+
+int run(const PhuaOptions &o) {
+    pic18::Robot robot({o.master_firmware, o.slave_firmware, 40e6, o.spin_fast_forward});
+    add_faults(robot, o);
+    std::unique_ptr<std::ofstream> can_log = open_output(o.can_log);
+    std::unique_ptr<Trace> trace = open_trace(robot, o);
+    Monitor monitor(robot, can_log.get());
+    PtyLink link = attach_pty(robot, o);
+    uint64_t end = run_length(robot, o);
+    stop_on_signals();
+    auto t0 = std::chrono::steady_clock::now();
+    Run r{robot, monitor, trace.get(), link, o.pace};
+    try {
+        run_steps(r, end, t0);
+    } catch (const pic18::FirmwareFault &) {
+        // The run ends at the fault; its outputs are still written below.
+    }
+    bool faulted = report_faults(robot);
+    uint64_t cycles = robot.now();
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    monitor.advance(cycles);
+    if (trace)
+        trace->finish(cycles);
+    if (can_log && !can_log->flush())
+        throw pic18::SimError("error writing " + o.can_log);
+    link.pty->exchange(*link.line);
+    RunReport rep{cycles,
+                  std::max(wall, 1e-9),
+                  g_stop_requested != 0,
+                  {link.pty->slave_name(), link.line->stats(), link.pty->dropped()},
+                  o.can_log};
+    if (o.json)
+        print_json_summary(std::cout, robot, monitor, rep);
+    else
+        print_text_summary(std::cout, robot, monitor, rep);
+    return faulted ? 1 : 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    try {
+        PhuaOptions o = parse_options(std::vector<std::string>(argv + 1, argv + argc));
+        if (o.help) {
+            std::cout << usage_text();
+            return 0;
+        }
+        return run(o);
+    } catch (const UsageError &e) {
+        std::cerr << "phua-sim: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception &e) {
+        std::cerr << "phua-sim: " << e.what() << "\n";
+        return 1;
+    }
+}
