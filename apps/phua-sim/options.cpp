@@ -85,7 +85,7 @@ void check_fault(const std::string &spec) {
     try {
         can::parse_fault(spec);
     } catch (const can::FaultSpecError &e) {
-        throw UsageError(e.what());
+        throw UsageError(std::string("--can-fault: ") + e.what());
     }
 }
 

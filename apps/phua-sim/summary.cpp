@@ -140,7 +140,7 @@ void print_json_summary(std::ostream &out, pic18::Robot &robot, const Monitor &m
               {"real_time_factor", decimals(sim_s / run.wall_seconds, 4)},
               {"stopped_by_signal", run.stopped_by_signal},
               {"can_bus",
-               {{"bitrate", 1e9 / static_cast<double>(robot.bus().bit_ns())},
+               {{"bitrate", static_cast<int64_t>(1'000'000'000 / robot.bus().bit_ns())},
                 {"frames", mon.frames()},
                 {"log", run.can_log.empty() ? Json(nullptr) : Json(run.can_log)}}},
               {"master", json_master(robot.master(), run.pty)},
