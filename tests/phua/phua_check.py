@@ -5,6 +5,7 @@ Every figure asserted is in simulated cycles; wall time only bounds waits.
 Usage: phua_check.py CHECK PHUA-SIM"""
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -189,7 +190,28 @@ def moves_one_unit(sim):
     print(f"ok: scu3 at {pos}, widths {[servo(j, 3, s)['width'] for s in range(3)]}; the others still")
 
 
+def master_fault(sim, firmware):
+    """A master firmware that faults (tests/cli/fw/fault.c: RC0 toggled every
+    256 Tcy, a null pointer store after the 20th toggle, so after 5 120 Tcy):
+    exit 1, one line naming the MCU and the cycle, the JSON and the VCD up to
+    that cycle."""
+    with tempfile.TemporaryDirectory() as tmp:
+        vcd = os.path.join(tmp, "run.vcd")
+        r = subprocess.run([sim, "--pace", "0", "--seconds", "1", "--json", "--master-firmware", firmware,
+                            "--vcd", vcd, "--trace", "master.RC0"], capture_output=True, text=True, timeout=300)
+        toggles = open(vcd).read().count("\n#") - 1  # every time stamp after #0 is a toggle, then the end
+    m = re.search(r"^phua-sim: master: firmware fault at cycle (\d+): null pointer access", r.stderr, re.M)
+    if r.returncode != 1 or not m:
+        fail(f"exit {r.returncode}, stderr {r.stderr!r}")
+    cycle, j = int(m.group(1)), json.loads(r.stdout)
+    if not 5120 <= cycle < 1000 * TCY_PER_MS or j["cycles"] != cycle or j["mcus"][0]["fault"]["cycle"] != cycle:
+        fail(f"fault at {cycle}, summary at {j['cycles']}: {j['mcus'][0]['fault']}")
+    if toggles < 20:
+        fail(f"the VCD has {toggles} toggles of master.RC0, wanted the 20 before the fault")
+    print(f"ok: {m.group(0)}; summary and VCD ({toggles} toggles) up to it")
+
+
 if __name__ == "__main__":
-    check, sim = sys.argv[1:3]
+    check, sim, *args = sys.argv[1:]
     {"figures": figures, "deterministic": deterministic, "pty": pty, "sigint": sigint,
-     "moves-one-unit": moves_one_unit}[check](sim)
+     "moves-one-unit": moves_one_unit, "master-fault": master_fault}[check](sim, *args)
