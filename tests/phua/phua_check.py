@@ -80,21 +80,22 @@ def strip_varying(j):
 
 def deterministic(sim):
     """Two unpaced runs with traffic (the master's node babbling, which every
-    unit acknowledges and receives) give the same JSON, VCD and candump log."""
+    unit acknowledges and receives) give the same JSON, VCD and candump log;
+    so does a third without spin fast-forward (the same results, slower)."""
     outs = []
     with tempfile.TemporaryDirectory() as tmp:
-        for tag in ("one", "two"):
+        for tag, extra in (("one", []), ("two", []), ("no-ff", ["--no-spin-ff"])):
             vcd, log = os.path.join(tmp, tag + ".vcd"), os.path.join(tmp, tag + ".log")
             j = run_json(sim, "--seconds", "0.1", "--vcd", vcd, "--trace", "master.RC6,scu0.RC0,scu7.RC2",
-                         "--can-log", log, "--can-fault", "babble:node=0:id=0x7FF:from=10ms:to=30ms")
+                         "--can-log", log, "--can-fault", "babble:node=0:id=0x7FF:from=10ms:to=30ms", *extra)
             j["can_bus"].pop("log")
             outs.append((strip_varying(j), open(vcd, "rb").read(), open(log, "rb").read()))
-    if outs[0] != outs[1]:
-        fail("two runs differ")
+    if outs[0] != outs[1] or outs[0] != outs[2]:
+        fail("two runs differ" if outs[0] != outs[1] else "the run without spin fast-forward differs")
     j, vcd, log = outs[0]
     if j["can_bus"]["frames"] < 100 or log.count(b"\n") != j["can_bus"]["frames"] or vcd.count(b"\n#") < 10:
         fail(f"too little to compare: {j['can_bus']['frames']} frames, {len(vcd)} bytes of VCD")
-    print(f"ok: two runs identical: {j['can_bus']['frames']} frames, {len(vcd)} bytes of VCD")
+    print(f"ok: three runs identical: {j['can_bus']['frames']} frames, {len(vcd)} bytes of VCD")
 
 
 class Robot:
