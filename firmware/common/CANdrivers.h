@@ -5,10 +5,12 @@
 
 #include "TYPES.h"
 
-/* 1 Mbit/s at Fosc = 40 MHz: BRP = 1 gives TQ = 2 (1 + 1) / 40 MHz = 100 ns;
- * 10 TQ a bit = sync 1 + PRSEG 3 + SEG1PH 3 + SEG2PH 3 (sample point at 70 %),
- * SJW 1 TQ. */
-#define CAN_BRGCON1_1MBIT 0x01 /* SJW 1 TQ, BRP 1 */
+/* 1 Mbit/s: TQ = 2 (BRP + 1) / Fosc = 100 ns, so BRP = Fosc / 20 MHz - 1
+ * (1 at 40 MHz, 0 at 20 MHz); 10 TQ a bit = sync 1 + PRSEG 3 + SEG1PH 3 +
+ * SEG2PH 3 (sample point at 70 %), SJW 1 TQ (BRGCON1 bits 7..6 = 00). */
+#define CAN_TQ_HZ 10000000UL
+#define CAN_BRGCON1_1MBIT_AT(fosc) ((byte)((fosc) / (2UL * CAN_TQ_HZ) - 1))
+#define CAN_BRGCON1_1MBIT CAN_BRGCON1_1MBIT_AT(40000000UL) /* the master's 40 MHz: BRP 1 */
 #define CAN_BRGCON2_1MBIT 0x92 /* SEG2PHTS, one sample, SEG1PH 3 TQ, PRSEG 3 TQ */
 #define CAN_BRGCON3_1MBIT 0x02 /* SEG2PH 3 TQ */
 

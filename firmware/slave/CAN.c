@@ -23,7 +23,7 @@ void initCan(void) {
     CANConfig config;
     byte f;
     scu = scuAddress();
-    config.brgcon1 = CAN_BRGCON1_1MBIT;
+    config.brgcon1 = CAN_BRGCON1_1MBIT_AT(_XTAL_FREQ);
     config.brgcon2 = CAN_BRGCON2_1MBIT;
     config.brgcon3 = CAN_BRGCON3_1MBIT;
     config.mask[0] = PROTO_ID_MASK;

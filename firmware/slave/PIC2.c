@@ -67,23 +67,40 @@ static word adcResult(void) {
 #define TMR1_RELOAD ((word)(65536UL - TMR1_PERIOD_TCY + TMR1_RW_TCY))
 
 #define PWM_STEPS 180 /* duty 0..180: -90..+90 degrees */
+/* 5.6 us, 1.008 degrees at the servo's 0.18 degrees/us: 56 Tcy at 40 MHz,
+ * 28 at 20 MHz.  The zone start derives from it (F4, F23). */
+#define PWM_STEP_NOMINAL_TCY (56UL * TCY_PER_US / 10)
 #ifndef PWM_STEP_TCY
-#define PWM_STEP_TCY 56 /* 5.6 us, 1.008 degrees at 0.18 degrees/us */
+#define PWM_STEP_TCY PWM_STEP_NOMINAL_TCY
 #endif
 #define FALL_ZONE_START 0xFF /* fallCount before the zone's first interrupt */
 #define FALL_EVENTS (N_SERVOS + 2) /* the zone start, one per duty, the end */
 /* The zone start: Timer2 at 1:16 and 1:3 interrupts 48 (ZONE_PR2 + 1) Tcy
  * after the rise handler starts it; ZONE_TRIM_TCY fine-tunes the first step
- * so that duty 90 (0 degrees) is a 1.500 ms pulse (F3). */
+ * so that duty 90 (0 degrees) is a 1.500 ms pulse (F3): the width is
+ * ZONE_HANDLER_TCY + 48 (ZONE_PR2 + 1) + ZONE_TRIM_TCY + step x (d + 1),
+ * ZONE_HANDLER_TCY the handlers' offsets under xc8-pro: rise LATC write to
+ * T2CON 6, zone interrupt to its TMR2 write 35 besides the trim, step
+ * interrupt to its LATC write 13.  Derived from the nominal step, so a
+ * PWM_STEP_TCY variant keeps the zone and K = 9 904 + step (F12).  40 MHz:
+ * 15 000 - 91 x 56 - 54 = 9 850 = 48 x 205 + 10; 20 MHz: 7 500 - 91 x 28 -
+ * 54 = 4 898 = 48 x 102 + 2. */
 #define ZONE_T2CON 0x16 /* T2OUTPS 1:3, TMR2ON, T2CKPS 1:16 */
-#define ZONE_PR2 204
-#define ZONE_TRIM_TCY 10
+#define ZONE_SCALE_TCY 48UL /* 16 x 3 */
+#define ZONE_HANDLER_TCY 54UL
+#define PWM_ZERO_TCY (1500UL * TCY_PER_US)
+#define ZONE_TCY (PWM_ZERO_TCY - (PWM_STEPS / 2 + 1) * PWM_STEP_NOMINAL_TCY - ZONE_HANDLER_TCY)
+#define ZONE_PR2 (ZONE_TCY / ZONE_SCALE_TCY - 1)
+#define ZONE_TRIM_TCY (ZONE_TCY % ZONE_SCALE_TCY)
+#if ZONE_PR2 > 255
+#error "the fall zone's start does not fit Timer2 at 1:16 and 1:3"
+#endif
 #define STEP_T2CON 0x04 /* 1:1, TMR2ON */
 
 #define T0CON_STOPPED 0x08 /* 16-bit, Fosc/4, no prescaler */
 #define T0CON_RUNNING 0x88
-#define SENSE_PERIOD_TCY 2000  /* 200 us between conversions */
-#define SENSE_START_TCY 25000  /* first conversion 2.5 ms after the rise */
+#define SENSE_PERIOD_TCY (200UL * TCY_PER_US)  /* between conversions */
+#define SENSE_START_TCY (2500UL * TCY_PER_US)  /* first conversion after the rise */
 #define SENSE_SAMPLES 87       /* the last at 19.7 ms; 29 a servo */
 #define SAMPLES_PER_SERVO (SENSE_SAMPLES / N_SERVOS)
 /* TIMER16_ADD's read-to-write Tcy (F22); then TMR0L's write inhibits two
@@ -92,21 +109,27 @@ static word adcResult(void) {
 #define TMR0_INHIBIT_TCY 2
 #define TMR0_RELOAD ((word)(65536UL - SENSE_PERIOD_TCY + TMR0_RW_TCY + TMR0_INHIBIT_TCY))
 #define TMR0_START ((word)(65536UL - SENSE_START_TCY))
-/* The pulse phase must end before the window: zone start, 182 steps, then
- * finalizeServoMeasures and the force sensors (~2 400 Tcy measured: servo 0
- * selected again 22 422 Tcy after the rise). */
-#define PULSE_END_TCY 3000UL
-#if 48UL * (ZONE_PR2 + 1) + 182UL * PWM_STEP_TCY + PULSE_END_TCY > SENSE_START_TCY
-#error "PWM_STEP_TCY too long: the pulse phase would run into the sensing window"
-#endif
-
 /* ADCON1: right-justified, TAD 64 Tosc (ADCS2 with ADCON0's ADCS 10),
- * PCFG 1110 (AN0 analog, RA1..RA3 digital for the address jumpers). */
+ * PCFG 1110 (AN0 analog, RA1..RA3 digital for the address jumpers).  TAD
+ * 1.6 us at 40 MHz, the datasheet's minimum; 3.2 us at 20 MHz, the manual's
+ * 40 us conversion (F6, F23). */
+#if _XTAL_FREQ > 40000000UL
+#error "TAD 64 Tosc would be under the minimum 1.6 us"
+#endif
 #define ADCON1_INIT 0xCE
 #define ADCON0_INIT 0x81 /* ADCS 10, channel AN0, ADON */
 /* Force sensors behind 1 kOhm + the mux's RON: tau = 120 pF x 9.1 kOhm =
  * 1.1 us; 10 us settles them to a fraction of an LSb (F9). */
 #define FORCE_SETTLE_TCY (10 * TCY_PER_US)
+
+/* The pulse phase must end before the window: zone start, 181 steps, then
+ * finalizeServoMeasures and the force sensors (measured at 40 MHz: 2 404
+ * Tcy from step 180 to servo 0 selected again, 4 x 100 of them the force
+ * settling; 200 left for the handlers' interleaving). */
+#define PULSE_END_TCY (2200UL + N_SPECIAL_SENSORS * FORCE_SETTLE_TCY)
+#if ZONE_TCY + (PWM_STEPS + 1) * PWM_STEP_TCY + PULSE_END_TCY > SENSE_START_TCY
+#error "PWM_STEP_TCY too long: the pulse phase would run into the sensing window"
+#endif
 
 /* ---- measurement (F7, F8) ---- */
 #define ADC_MAX 0x3FF
@@ -206,6 +229,9 @@ void wait(word ms) {
  * (cmp.zero.16: MOVF sets Z, IORWF the high byte), the branch back 2
  * (br.cond). */
 #define DELAY_LOOP_TCY 5
+#if TCY_PER_US < DELAY_LOOP_TCY
+#error "a delay loop turn is longer than a microsecond"
+#endif
 void delay(word us) {
     while (us) {
         _delay(TCY_PER_US - DELAY_LOOP_TCY);

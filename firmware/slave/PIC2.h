@@ -7,8 +7,11 @@
 #include "GLOBAL.h"
 
 /* The crystal with the PLL: Fosc 40 MHz, Tcy 100 ns (XC8's name, which
- * __delay_us also uses).  The timer constants of PIC2.c derive from it. */
+ * __delay_us also uses).  The timer constants of PIC2.c and the CAN bit
+ * timing derive from it; a build define gives the 20 MHz variant (F23). */
+#ifndef _XTAL_FREQ
 #define _XTAL_FREQ 40000000UL
+#endif
 #define TCY_PER_US (_XTAL_FREQ / 4000000UL)
 
 /* Position law of the servo output line: degrees = ((adc * SERVO_ADC_SLOPE)

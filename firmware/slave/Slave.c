@@ -10,7 +10,8 @@
 #include "TRAJECTORY.h"
 
 /* Configuration words, in XC8's syntax, which SDCC reads too: a 10 MHz
- * crystal through the 4x PLL (Fosc 40 MHz, _XTAL_FREQ), no watchdog (the
+ * crystal through the 4x PLL (Fosc 40 MHz, _XTAL_FREQ; the 20 MHz variant
+ * of F23 is a 5 MHz crystal through the same PLL), no watchdog (the
  * program never clears it), no low-voltage programming (RB5 an I/O pin).
  * The host build has no configuration words and ignores the pragma. */
 #pragma config OSC = HSPLL, WDT = OFF, LVP = OFF

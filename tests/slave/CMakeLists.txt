@@ -20,15 +20,18 @@ slave_firmware(slave_extra20000 DEFINES CONTROL_EXTRA_US=20000)
 slave_firmware(slave_balance20000 DEFINES BALANCE_EXTRA_US=20000)
 # Timer0, Timer1 and ADRES byte by byte, as the SDCC build does (PIC2.c F22).
 slave_firmware(slave_sfr16_bytes DEFINES SFR16_BYTES)
+# Fosc 20 MHz, 5 MIPS (PIC2.h _XTAL_FREQ; F23): every timer constant and the
+# CAN bit timing derived from it.
+slave_firmware(slave_20mhz DEFINES _XTAL_FREQ=20000000UL)
 
 set(slave_test_sources test_pwm.cpp test_fall_zone.cpp test_sensing.cpp test_deadline.cpp test_can.cpp test_can_faults.cpp
-  test_sfr16_bytes.cpp)
+  test_sfr16_bytes.cpp test_clock_20mhz.cpp)
 add_executable(test_slave ${slave_test_sources})
 target_link_libraries(test_slave PRIVATE pic18boards GTest::gtest_main)
 target_compile_definitions(test_slave PRIVATE FIRMWARE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_options(test_slave PRIVATE -Wall -Wextra)
 add_dependencies(test_slave slave_nominal ${slave_step_variants} ${slave_settle_variants}
-  slave_extra15000 slave_extra20000 slave_balance20000 slave_sfr16_bytes)
+  slave_extra15000 slave_extra20000 slave_balance20000 slave_sfr16_bytes slave_20mhz)
 # Two labels per test: names from gtest_add_tests, as tests/fil does.
 gtest_add_tests(TARGET test_slave SOURCES ${slave_test_sources} TEST_LIST slave_found)
 set_tests_properties(${slave_found} PROPERTIES LABELS "fil;timing")
