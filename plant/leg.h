@@ -24,8 +24,9 @@ struct LinkSpec {
 // Leg and sensor positions: the robot manual's slave program, part DATA.
 struct LegSpec {
     std::array<LinkSpec, 2> links{{{0.095, 0.450, 0.047}, {0.095, 0.450, 0.047}}};
-    // Front-left, front-right, rear-left, rear-right (x, y) in mm.
-    std::array<Eigen::Vector2d, 4> sensors_mm{{{-32.5, 6.20}, {32.0, 6.20}, {-35.0, -6.25}, {34.0, -6.25}}};
+    // Front-left, front-right, rear-left, rear-right (x, y) in mm.  The manual's
+    // Tabela 12 prints y = 6.20 / -6.25: read as 62.0 / -62.5 (docs/control.md K17).
+    std::array<Eigen::Vector2d, 4> sensors_mm{{{-32.5, 62.0}, {32.0, 62.0}, {-35.0, -62.5}, {34.0, -62.5}}};
     double sensor_volts_per_newton = 0.25; // chosen: 20 N at 5 V
     double sensor_ohms = 1000;             // chosen: a buffered bridge output
     double supply_volts = 5;               // sensor outputs clip here

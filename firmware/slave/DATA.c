@@ -6,9 +6,10 @@
 #define FORCE_ZERO 128
 
 /* Sensor positions in 0.01 mm: front-left, front-right, rear-left,
- * rear-right (Tabela 12), the order of sensors.special. */
+ * rear-right (Tabela 12, its y read as 62.0 / -62.5 mm: K17), the order of
+ * sensors.special. */
 static const short sensorX[N_SPECIAL_SENSORS] = {-3250, 3200, -3500, 3400};
-static const short sensorY[N_SPECIAL_SENSORS] = {620, 620, -625, -625};
+static const short sensorY[N_SPECIAL_SENSORS] = {6200, 6200, -6250, -6250};
 
 /* num / den rounded to the nearest, den > 0. */
 static short roundedDiv(sdword num, sdword den)
@@ -33,9 +34,9 @@ bool calcCoP(short *x, short *y)
     }
     if (total == 0)
         return false;
-    /* 0.01 mm -> 0.1 mm: one more factor 10 in the divisor. */
-    *x = roundedDiv(momentX, (sdword)total * 10);
-    *y = roundedDiv(momentY, (sdword)total * 10);
+    /* 0.01 mm -> 1 mm: a factor 100 more in the divisor (K5). */
+    *x = roundedDiv(momentX, (sdword)total * 100);
+    *y = roundedDiv(momentY, (sdword)total * 100);
     return true;
 }
 

@@ -9,7 +9,7 @@
 
 #include "GLOBAL.h"
 
-/* Centre of pressure in 0.1 mm in the sensor frame, weights
+/* Centre of pressure in 1 mm in the sensor frame, weights
  * sensors.special - 128 (the calibrated zero; negative ones count 0);
  * false when the foot carries no load. */
 bool calcCoP(short *x, short *y);

@@ -183,7 +183,7 @@ static void applyVelocity(byte i, short v16)
     actuate(i, wholeDegrees((short)(reference[i] * ONE16 + offset16[i])));
 }
 
-/* The CoP's forward coordinate (sensor y, 0.1 mm), 0 when unloaded. */
+/* The CoP's forward coordinate (sensor y, 1 mm), 0 when unloaded. */
 static short copForward(void)
 {
     short x, y;
@@ -195,7 +195,7 @@ static short copForward(void)
 /* Proportional: the hip turns the foot towards the CoP (forward for a CoP
  * ahead of the foot's centre), which with the foot on the ground moves the
  * hip back over it: hip velocity = kp * CoP forward, in 1/16 degree per
- * tick per 0.1 mm times 1/16. */
+ * tick per mm times 1/16. */
 static void reactionControl(void)
 {
     short cop = copForward();

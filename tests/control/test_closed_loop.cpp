@@ -179,11 +179,12 @@ TEST(ControlLoop, LocomotionPidReachesTheTargetUnderLoad) {
 
 namespace {
 
-// Foot forces with the front pair (y = +6.2 mm) or the rear pair
-// (y = -6.25 mm) at 6 N and the other at 1 N: the CoP 4.4 mm ahead of or
-// behind the foot's centre.
+// Foot forces with the front pair (y = +62.0 mm) or the rear pair
+// (y = -62.5 mm) at 6 N and the other at 1 N: the CoP (12 x 62.0 - 2 x 62.5)
+// / 14 = 44.2 mm ahead of or (12 x 62.5 - 2 x 62.0) / 14 = 44.7 mm behind
+// the foot's centre.
 constexpr std::array<double, 4> kFrontHeavy{6, 6, 1, 1}, kRearHeavy{1, 1, 6, 6};
-constexpr double kCopForwardMm = (12 * 6.2 - 2 * 6.25) / 14;
+constexpr double kCopForwardMm = (12 * 62.0 - 2 * 62.5) / 14;
 
 // Commanded hip and knee angles' rates (degrees per second) over one
 // second of a balance controller with `forces` on the foot.
@@ -202,10 +203,10 @@ std::array<double, 2> balance_rates(uint8_t control, int kp, const std::array<do
 
 } // namespace
 
-// reactionControl: the hip turns at kp/16 x the CoP (0.1 mm) sixteenths of
+// reactionControl: the hip turns at kp/16 x the CoP (1 mm) sixteenths of
 // a degree per tick, towards the loaded side; the knee holds.
 TEST(ControlLoop, ReactionControlTurnsTheHipTowardsTheCentreOfPressure) {
-    double expected = 4 * kCopForwardMm * 10 / 16 / 16 * 50; // kp 4: degrees per second
+    double expected = 4 * kCopForwardMm / 16 / 16 * 50; // kp 4: 34.5 degrees per second
     std::array<double, 2> front = balance_rates(REACTION_CONTROL, 4, kFrontHeavy);
     std::array<double, 2> rear = balance_rates(REACTION_CONTROL, 4, kRearHeavy);
     EXPECT_NEAR(front[0], expected, 0.2 * expected);

@@ -44,7 +44,7 @@ bool firmware_cop(const std::array<int, 4> &counts, Eigen::Vector2d &mm) {
         fake_set_special(i, 128 + counts[static_cast<std::size_t>(i)]);
     int x = 0, y = 0;
     bool loaded = fake_cop(&x, &y) != 0;
-    mm = {x / 10.0, y / 10.0};
+    mm = {static_cast<double>(x), static_cast<double>(y)};
     return loaded;
 }
 
@@ -63,10 +63,10 @@ TEST(ControlData, CentreOfPressureMatchesThePlants) {
         ASSERT_TRUE(expected.has_value());
         Eigen::Vector2d got;
         ASSERT_TRUE(firmware_cop(counts, got));
-        // The firmware rounds to 0.1 mm.
-        EXPECT_NEAR(got.x(), expected->x(), 0.051)
+        // The firmware rounds to 1 mm.
+        EXPECT_NEAR(got.x(), expected->x(), 0.501)
             << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
-        EXPECT_NEAR(got.y(), expected->y(), 0.051)
+        EXPECT_NEAR(got.y(), expected->y(), 0.501)
             << counts[0] << " " << counts[1] << " " << counts[2] << " " << counts[3];
     }
 }

@@ -36,8 +36,8 @@ void start(std::array<int, 3> targets = {0, 0, 0}) {
 
 void control_type(int type) { fake_request(0, 0, 0, type); }
 
-// Front pair 38 counts over the zero, rear pair 6: CoP y = (38 x 6.20 x 2 -
-// 6 x 6.25 x 2) / 88 = 4.50 mm, 45 in 0.1 mm.
+// Front pair 38 counts over the zero, rear pair 6: CoP y = (38 x 62.0 x 2 -
+// 6 x 62.5 x 2) / 88 = (4 712 - 750) / 88 = 45.02 mm, 45 in 1 mm.
 void front_heavy() {
     for (int k : {0, 1})
         fake_set_special(k, 128 + 38);

@@ -61,7 +61,7 @@ TEST(Leg, GravityTorqueWithTheKneeBent) {
 
 // 1, 2, 3, 4 N on FL, FR, RL, RR:
 // x = (-32.5*1 + 32*2 - 35*3 + 34*4) / 10 = 6.25 mm,
-// y = (6.2*1 + 6.2*2 - 6.25*3 - 6.25*4) / 10 = -2.515 mm.
+// y = (62*1 + 62*2 - 62.5*3 - 62.5*4) / 10 = (186 - 437.5) / 10 = -25.15 mm.
 TEST(Leg, CentreOfPressureFromFourSensors) {
     Rig r;
     EXPECT_FALSE(r.leg.centre_of_pressure_mm(0).has_value());
@@ -70,7 +70,7 @@ TEST(Leg, CentreOfPressureFromFourSensors) {
     auto cop = r.leg.centre_of_pressure_mm(100);
     ASSERT_TRUE(cop.has_value());
     EXPECT_NEAR((*cop)(0), 6.25, 1e-9);
-    EXPECT_NEAR((*cop)(1), -2.515, 1e-9);
+    EXPECT_NEAR((*cop)(1), -25.15, 1e-9);
     r.leg.set_foot_forces(200, {0, 0, 0, 40}); // 10 V clips at the 5 V supply
     EXPECT_DOUBLE_EQ(r.leg.sensor(3).voltage(200), 5.0);
 }
