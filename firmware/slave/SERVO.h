@@ -12,7 +12,7 @@
 #define SERVO_VELOCITY_LIMIT 16
 /* jacobianControl: joint velocity (1/16 degree per tick) =
  * kp * J^T (CoP forward, 0) >> SERVO_JACOBIAN_SHIFT, J in 0.01 mm/rad and
- * the CoP in 0.1 mm; 18 = PARAM_GAIN_SHIFT + 14, J's 190 mm/rad with the
+ * the CoP in 1 mm; 18 = PARAM_GAIN_SHIFT + 14, J's 190 mm/rad with the
  * leg straight being about 2^14 in its units. */
 #define SERVO_JACOBIAN_SHIFT 18
 
