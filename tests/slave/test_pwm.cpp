@@ -101,3 +101,31 @@ TEST(SlavePwm, SpinFastForwardChangesNoEdge) {
     EXPECT_GT(skipped.size(), 800u);
     EXPECT_EQ(skipped, stepped);
 }
+
+// F13: the slave drives the PWM from power-up at the home positions (0
+// degrees), where the manual waits for the master's first actuation order;
+// calibration then gives each servo that order's position.  Without an order
+// for 300 ms: every channel pulses 15 000 Tcy (1.500 ms) from the first
+// rise, the first Timer1 overflow 50 000 Tcy (5 ms) after initPic, so
+// rises at 5 + 20 k ms, k = 0..14 ending before 300: 15 pulses; the first
+// pulses after the order have its widths.
+TEST(SlavePwm, HomePulsesFromPowerUpThenTheFirstOrdersPositions) {
+    SlaveRig rig(rig_config("slave_nominal"));
+    PwmRecorders rec(rig);
+    rig.run_for_ms(300);
+    for (int i = 0; i < 3; ++i) {
+        auto p = pulses(rec[i]);
+        ASSERT_EQ(p.size(), 15u) << "channel " << i << ": 300 ms of 20-ms periods";
+        for (const Pulse &q : p)
+            EXPECT_EQ(q.width(), expected_width(0)) << "channel " << i;
+    }
+    const std::array<int, 3> deg{-45, 30, 60};
+    uint64_t order = rig.now();
+    rig.master().actuate(order, 0, kOpenLoop, deg);
+    rig.run_for_ms(100);
+    for (int i = 0; i < 3; ++i) {
+        auto p = pulses_from(rec[i], order);
+        ASSERT_GE(p.size(), 4u) << "channel " << i;
+        EXPECT_EQ(p.front().width(), expected_width(deg[static_cast<std::size_t>(i)])) << "channel " << i;
+    }
+}
