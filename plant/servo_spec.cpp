@@ -1,6 +1,6 @@
 #include "plant/servo_spec.h"
 
-#include <toml++/toml.h>
+#include "plant/toml_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -33,33 +33,16 @@ const std::map<std::string, Field> kFields = {
     {"sense_volts_per_amp", &ServoSpec::sense_volts_per_amp},
 };
 
-// The line a TOML error is on, to quote it: toml++ says what it expected
-// at which column, the line shows the key.
-std::string line_of(std::string_view text, std::size_t line) {
-    std::size_t begin = 0;
-    for (std::size_t n = 1; n < line; ++n) {
-        std::size_t newline = text.find('\n', begin);
-        if (newline == std::string_view::npos)
-            return "";
-        begin = newline + 1;
-    }
-    return std::string(text.substr(begin, text.find('\n', begin) - begin));
-}
-
-[[noreturn]] void fail(const std::string &origin, const toml::source_region &at, const std::string &what) {
-    throw std::runtime_error(origin + ":" + std::to_string(at.begin.line) + ": " + what);
-}
-
 // One [servo] section; every value a number, integers welcome.
 ServoSpec read_section(const std::string &origin, const std::string &name, const toml::table &section) {
     ServoSpec spec;
     for (auto &&[key, node] : section) {
         auto field = kFields.find(std::string(key.str()));
         if (field == kFields.end())
-            fail(origin, key.source(), "unknown key '" + std::string(key.str()) + "' in [" + name + "]");
+            toml_fail(origin, key.source(), "unknown key '" + std::string(key.str()) + "' in [" + name + "]");
         std::optional<double> v = node.is_number() ? node.value<double>() : std::nullopt;
         if (!v || !std::isfinite(*v))
-            fail(origin, node.source(), std::string(key.str()) + " wants a finite number");
+            toml_fail(origin, node.source(), std::string(key.str()) + " wants a finite number");
         spec.*(field->second) = *v;
     }
     return spec;
@@ -69,17 +52,12 @@ ServoSpec read_section(const std::string &origin, const std::string &name, const
 
 std::map<std::string, ServoSpec> read_servo_presets(std::istream &in, const std::string &origin) {
     std::string text(std::istreambuf_iterator<char>(in), {});
-    toml::table doc;
-    try {
-        doc = toml::parse(text, std::string_view(origin));
-    } catch (const toml::parse_error &e) {
-        fail(origin, e.source(), std::string(e.description()) + " in '" + line_of(text, e.source().begin.line) + "'");
-    }
+    toml::table doc = toml_parse(text, origin);
     std::map<std::string, ServoSpec> presets;
     for (auto &&[key, node] : doc) {
         const toml::table *section = node.as_table();
         if (!section)
-            fail(origin, key.source(), "key '" + std::string(key.str()) + "' outside a [servo] section");
+            toml_fail(origin, key.source(), "key '" + std::string(key.str()) + "' outside a [servo] section");
         presets[std::string(key.str())] = read_section(origin, std::string(key.str()), *section);
     }
     return presets;

@@ -1,0 +1,64 @@
+// The robot's body, quasi-static: two legs of rigid links in a kinematic
+// tree from the feet up (ankle roll, ankle pitch, shank, knee, thigh, hip
+// pitch, hip roll) carrying one trunk, both feet flat on the ground.  From
+// the joint angles it gives the whole body's centre of mass, each foot's
+// share of the weight (lever rule between the feet), the forces on each
+// foot's four sensors (bilinear weights putting their centre of pressure
+// under the centre of mass) and the joint torques holding the pose.
+// Frame: x forward, y left, z up, the origin midway between the feet's
+// centres on the ground.  Positive pitch tilts the part above forward,
+// positive roll tilts it to the right (rotations about +y and +x).
+#pragma once
+
+#include "plant/leg.h"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <istream>
+#include <string>
+
+namespace pic18 {
+
+enum BodySide { kRight, kLeft };
+enum BodyJoint { kAnkleRoll, kAnklePitch, kKnee, kHipPitch, kHipRoll };
+constexpr int kBodyJoints = 5;
+
+struct ServoRef {
+    int unit = 0, servo = 0; // SCU id 0..7, servo 0..2 (RC0..RC2)
+};
+
+// Every figure from plant/body.toml (docs/decisions.md W-rows).
+struct BodySpec {
+    double foot_spacing_m = 0; // between the feet's centres (y)
+    double ankle_height_m = 0; // ankle axes over the sole
+    double foot_mass_kg = 0;   // centre of mass half way up to the ankle
+    double trunk_mass_kg = 0;  // everything above the hips
+    double trunk_com_m = 0;    // over the middle of the hips
+    LinkSpec shank{}, thigh{}; // com_m from the joint nearer the foot
+    // Sensor positions in the foot (mm, LegSpec's frame: x right, y forward).
+    std::array<Eigen::Vector2d, 4> sensors_mm = LegSpec{}.sensors_mm;
+    std::array<std::array<ServoRef, kBodyJoints>, 2> joints{}; // [side][joint]
+    std::array<int, 2> foot_unit{};                            // the unit reading each foot
+    double total_mass_kg() const { return 2 * (foot_mass_kg + shank.mass_kg + thigh.mass_kg) + trunk_mass_kg; }
+};
+
+// Joint angles in rad, [side][joint].
+using BodyPose = std::array<std::array<double, kBodyJoints>, 2>;
+
+struct BodyStatics {
+    Eigen::Vector3d com;                                   // whole body, m
+    std::array<double, 2> foot_newtons{};                  // each foot's ground reaction
+    std::array<std::array<double, 4>, 2> sensor_newtons{}; // FL, FR, RL, RR per foot
+    // Joint torques a servo holds (N m, opposing positive rotation, as
+    // Servo::set_load takes them), [side][joint].
+    std::array<std::array<double, kBodyJoints>, 2> load_nm{};
+};
+
+BodyStatics body_statics(const BodySpec &spec, const BodyPose &pose);
+
+// Reads a body file (TOML); errors are std::runtime_error "origin:line: what".
+BodySpec read_body_spec(std::istream &in, const std::string &origin);
+BodySpec load_body_spec(const std::string &path);
+
+} // namespace pic18

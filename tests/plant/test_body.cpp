@@ -1,0 +1,170 @@
+// The whole-body model against hand arithmetic on plant/body.toml's figures:
+// M = 2 (0.15 + 0.45 + 0.45) + 2.0 = 4.1 kg, W = M g = 40.2073 N; feet
+// centres at y = -/+0.06 m; ankles 0.03 m up, shank and thigh 0.095 m with
+// their centres of mass 0.048 m above their lower joints, the trunk's 0.15 m
+// above the hips (0.19 m over the ankles).
+#include "plant/body.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+using namespace pic18;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.80665;
+
+double rad(double deg) { return deg * kPi / 180; }
+
+BodySpec spec() { return load_body_spec(PIC18_PLANT_DIR "/body.toml"); }
+
+BodyPose both_legs(double ankle_roll, double ankle_pitch, double knee, double hip_pitch, double hip_roll) {
+    std::array<double, kBodyJoints> q{};
+    q[kAnkleRoll] = ankle_roll;
+    q[kAnklePitch] = ankle_pitch;
+    q[kKnee] = knee;
+    q[kHipPitch] = hip_pitch;
+    q[kHipRoll] = hip_roll;
+    return {q, q};
+}
+
+// The force-weighted mean of a foot's sensor positions (mm, x right, y forward).
+Eigen::Vector2d cop_mm(const BodySpec &s, const std::array<double, 4> &f) {
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < 4; ++i)
+        m += f[i] * s.sensors_mm[i];
+    return m / (f[0] + f[1] + f[2] + f[3]);
+}
+
+std::string body_error(const std::string &text) {
+    std::istringstream in(text);
+    try {
+        read_body_spec(in, "b.toml");
+    } catch (const std::runtime_error &e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST(Body, FileHasTheChosenFigures) {
+    BodySpec s = spec();
+    EXPECT_DOUBLE_EQ(s.total_mass_kg(), 4.1);
+    EXPECT_EQ(s.joints[kRight][kKnee].unit, 0);
+    EXPECT_EQ(s.joints[kRight][kKnee].servo, 1);
+    EXPECT_EQ(s.joints[kLeft][kAnkleRoll].unit, 3);
+    EXPECT_EQ(s.joints[kLeft][kAnkleRoll].servo, 1);
+    EXPECT_EQ(s.foot_unit[kLeft], 2);
+}
+
+// Upright: the centre of mass over the middle, W/2 per foot spread equally,
+// W/8 = 5.0259 N a sensor, every mass on the joints' vertical lines.
+TEST(Body, StandingStraightLoadsEverySensorEquallyAndNoJoint) {
+    BodyStatics st = body_statics(spec(), both_legs(0, 0, 0, 0, 0));
+    double sum = 0;
+    for (auto &foot : st.sensor_newtons)
+        for (double f : foot) {
+            EXPECT_NEAR(f, 4.1 * kG / 8, 1e-9);
+            sum += f;
+        }
+    EXPECT_NEAR(sum, 4.1 * kG, 1e-9);
+    for (auto &leg : st.load_nm)
+        for (double t : leg)
+            EXPECT_NEAR(t, 0, 1e-12);
+}
+
+// Both ankles pitched 10 deg forward tilt all above them as one rigid body:
+// sum m z over the ankles = 2 (0.45 0.048 + 0.45 0.143) + 2.0 0.34
+// = 0.8519 kg m, so the centre of mass moves sin(10) 0.8519 / 4.1
+// = 36.081 mm forward and each foot's centre of pressure with it (sensor
+// y); the ankles hold W/2 at that arm: -20.104 x 0.036081 = -0.72535 N m
+// (gravity helps the forward tilt: a negative load).
+TEST(Body, AnklePitchMovesTheCentreOfPressureForward) {
+    BodySpec s = spec();
+    BodyStatics st = body_statics(s, both_legs(0, rad(10), 0, 0, 0));
+    EXPECT_NEAR(st.com.x(), 0.036081, 1e-6);
+    for (int side : {kRight, kLeft}) {
+        Eigen::Vector2d moved = cop_mm(s, st.sensor_newtons[side]) - cop_mm(s, {1, 1, 1, 1});
+        EXPECT_NEAR(moved.y(), 36.081, 1e-3);
+        EXPECT_NEAR(moved.x(), 0, 1e-9);
+        EXPECT_NEAR(st.load_nm[side][kAnklePitch], -0.72535, 1e-5);
+    }
+}
+
+// inclinar(10 deg): ankle roll 10, hip roll -10 move the trunk 0.19 sin(10)
+// to the right (upright) and the leg links by their heights:
+// y = -sin(10) (0.1719 + 2.0 0.19) / 4.1 = -23.375 mm.  Lever rule:
+// s = (-0.023375 + 0.06) / 0.12 = 0.30521 of W on the left foot
+// (12.2717 N), 27.9356 N on the right; neither foot's centre of pressure moves.
+TEST(Body, SidewaysLeanShiftsTheWeightToTheRightFoot) {
+    BodySpec s = spec();
+    BodyStatics st = body_statics(s, both_legs(rad(10), 0, 0, 0, rad(-10)));
+    EXPECT_NEAR(st.com.y(), -0.023375, 1e-6);
+    EXPECT_NEAR(st.foot_newtons[kLeft], 12.2717, 1e-4);
+    EXPECT_NEAR(st.foot_newtons[kRight], 27.9356, 1e-4);
+    for (int side : {kRight, kLeft})
+        for (double f : st.sensor_newtons[side])
+            EXPECT_NEAR(f, st.foot_newtons[side] / 4, 1e-9);
+}
+
+// flexao(20 deg): ankle 20, knee -40, hip 20.  The hips come over the
+// ankles, the knees forward by xk = 0.095 sin(20) = 32.492 mm; the centre
+// of mass at xc = 2 (0.45 0.048 + 0.45 0.047) sin(20) / 4.1 = 7.132 mm.
+// The knee holds the foot's reaction (W/2 at xc), the foot's weight (at 0)
+// and the shank's (0.047 sin(20) behind the knee):
+// (xk - xc) W/2 - xk 0.15 g - 0.047 sin(20) 0.45 g = 0.39108 N m, positive:
+// the weight would bend the knee further (more negative).
+TEST(Body, FlexionLoadsTheKneesAgainstBending) {
+    BodyStatics st = body_statics(spec(), both_legs(0, rad(20), rad(-40), rad(20), 0));
+    EXPECT_NEAR(st.com.x(), 0.0071324, 1e-7);
+    for (int side : {kRight, kLeft})
+        EXPECT_NEAR(st.load_nm[side][kKnee], 0.39108, 1e-5);
+}
+
+// Past the toes the centre of pressure stops at the front sensors.
+TEST(Body, CentreOfPressureClampsToTheFoot) {
+    BodySpec s = spec();
+    BodyStatics st = body_statics(s, both_legs(0, rad(40), 0, 0, 0));
+    for (int side : {kRight, kLeft}) {
+        EXPECT_NEAR(st.sensor_newtons[side][2] + st.sensor_newtons[side][3], 0, 1e-9);
+        EXPECT_NEAR(cop_mm(s, st.sensor_newtons[side]).y(), 62.0, 1e-9);
+    }
+}
+
+TEST(Body, ConfigErrorsNameFileLineAndKey) {
+    std::string good;
+    {
+        std::ifstream in(PIC18_PLANT_DIR "/body.toml");
+        good.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    auto replaced = [&](const std::string &from, const std::string &to) {
+        std::string t = good;
+        t.replace(t.find(from), from.size(), to);
+        return t;
+    };
+    auto line = [&](const std::string &key) {
+        return std::to_string(std::count(good.begin(), good.begin() + static_cast<long>(good.find(key)), '\n') + 1);
+    };
+    EXPECT_EQ(body_error(replaced("trunk_mass_kg = 2.0", "trunk_mas_kg = 2.0")),
+              "b.toml:" + line("trunk_mass_kg") + ": unknown key 'trunk_mas_kg' in [body]");
+    EXPECT_EQ(body_error(replaced("trunk_mass_kg = 2.0", "trunk_mass_kg = -2")),
+              "b.toml:" + line("trunk_mass_kg") + ": trunk_mass_kg wants a finite number, not negative");
+    EXPECT_EQ(body_error(replaced("knee = [2, 1]", "knee = [2, 3]")),
+              "b.toml:" + line("knee = [2, 1]") + ": knee servo wants an integer 0..2");
+    EXPECT_EQ(body_error(replaced("knee = [2, 1]", "knee = [0, 1]")),
+              "b.toml:" + line("knee = [2, 1]") + ": knee: unit 0 servo 1 drives another joint");
+    EXPECT_EQ(body_error(replaced("left = 2", "left = 8")),
+              "b.toml:" + line("left = 2") + ": left wants an integer 0..7");
+    EXPECT_EQ(body_error(replaced("com_m = 0.048\n\n[thigh]", "\n[thigh]")).substr(0, 7), "b.toml:");
+    EXPECT_NE(body_error(replaced("com_m = 0.048\n\n[thigh]", "\n[thigh]")).find("[shank] has no 'com_m'"),
+              std::string::npos);
+    EXPECT_EQ(body_error(replaced("[feet]", "[fet]")), "b.toml: no [feet] section");
+    EXPECT_THROW(load_body_spec("/nonexistent/body.toml"), std::runtime_error);
+}
