@@ -15,7 +15,6 @@ namespace pic18 {
 namespace {
 
 constexpr double kG = 9.80665; // standard gravity, m/s^2
-constexpr double kPi = 3.14159265358979323846;
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
@@ -159,37 +158,6 @@ BodyStatics body_statics(const BodySpec &spec, const BodyPose &pose) {
             out.load_nm[k][static_cast<std::size_t>(j)] = joint_load(spec, legs[k], side, j, out.sensor_newtons[k]);
     }
     return out;
-}
-
-BodyPlant::BodyPlant(const BodySpec &spec, uint64_t tcy_ps, const Servos &servos, const Feet &feet,
-                     const LegSpec &sensors)
-    : spec_(spec), sensors_(sensors),
-      step_(static_cast<uint64_t>(std::llround(sensors.step_s / (static_cast<double>(tcy_ps) * 1e-12)))),
-      servos_(servos), feet_(feet) {
-    update(0);
-}
-
-void BodyPlant::advance_to(uint64_t cycle) {
-    while (last_ + step_ <= cycle)
-        update(last_ + step_);
-}
-
-void BodyPlant::update(uint64_t cycle) {
-    last_ = cycle;
-    BodyPose pose;
-    for (std::size_t side = 0; side < 2; ++side)
-        for (std::size_t j = 0; j < kBodyJoints; ++j)
-            pose[side][j] = servos_[side][j]->angle_deg(cycle) * kPi / 180;
-    statics_ = body_statics(spec_, pose);
-    for (std::size_t side = 0; side < 2; ++side) {
-        for (std::size_t j = 0; j < kBodyJoints; ++j)
-            servos_[side][j]->set_load(cycle, statics_.load_nm[side][j]);
-        for (std::size_t i = 0; i < 4; ++i) {
-            double v = std::clamp(statics_.sensor_newtons[side][i] * sensors_.sensor_volts_per_newton, 0.0,
-                                  sensors_.supply_volts);
-            feet_[side][i]->drive(cycle, v, sensors_.sensor_ohms);
-        }
-    }
 }
 
 namespace {

@@ -10,9 +10,7 @@
 // positive roll tilts it to the right (rotations about +y and +x).
 #pragma once
 
-#include "kernel/analog.h"
 #include "plant/leg.h"
-#include "plant/servo.h"
 
 #include <Eigen/Dense>
 
@@ -62,35 +60,5 @@ BodyStatics body_statics(const BodySpec &spec, const BodyPose &pose);
 // Reads a body file (TOML); errors are std::runtime_error "origin:line: what".
 BodySpec read_body_spec(std::istream &in, const std::string &origin);
 BodySpec load_body_spec(const std::string &path);
-
-// The body on the robot's servos and foot sensor inputs: every LegSpec
-// step_s (1 ms) the servos' angles (the joint angles, in degrees) give the
-// pose, the pose the servos' loads and the sensors' voltages (LegSpec's
-// scale, resistance and clipping), held over the step as Leg holds its
-// loads (decisions V8).
-class BodyPlant {
-public:
-    using Servos = std::array<std::array<Servo *, kBodyJoints>, 2>; // [side][joint]
-    using Feet = std::array<std::array<AnalogNet *, 4>, 2>;         // [side] FL, FR, RL, RR
-
-    BodyPlant(const BodySpec &spec, uint64_t tcy_ps, const Servos &servos, const Feet &feet,
-              const LegSpec &sensors = {});
-
-    // Brings loads and sensors up to `cycle`, one step at a time; call it
-    // before any servo pulse edge later than the last step.
-    void advance_to(uint64_t cycle);
-    const BodyStatics &statics() const { return statics_; }
-
-private:
-    void update(uint64_t cycle);
-
-    BodySpec spec_;
-    LegSpec sensors_;
-    uint64_t step_;
-    Servos servos_;
-    Feet feet_;
-    BodyStatics statics_;
-    uint64_t last_ = 0;
-};
 
 } // namespace pic18
