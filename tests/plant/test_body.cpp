@@ -168,3 +168,14 @@ TEST(Body, ConfigErrorsNameFileLineAndKey) {
     EXPECT_EQ(body_error(replaced("[feet]", "[fet]")), "b.toml: no [feet] section");
     EXPECT_THROW(load_body_spec("/nonexistent/body.toml"), std::runtime_error);
 }
+
+// Decision W6's figure: near upright the ankle load falls by
+// g (sum m z over the ankles) / 2 = 9.80665 x 0.8519 / 2 = 4.1771 N m per
+// radian of forward pitch (W/2 at an arm of sin(a) 0.8519 / 4.1).
+TEST(Body, AnkleGravityStiffness) {
+    double h = 1e-5;
+    BodyStatics fwd = body_statics(spec(), both_legs(0, h, 0, 0, 0));
+    BodyStatics back = body_statics(spec(), both_legs(0, -h, 0, 0, 0));
+    for (int side : {kRight, kLeft})
+        EXPECT_NEAR((fwd.load_nm[side][kAnklePitch] - back.load_nm[side][kAnklePitch]) / (2 * h), -4.1771, 1e-4);
+}
