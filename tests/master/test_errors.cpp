@@ -5,6 +5,9 @@
 #include "exchange.h"
 
 #include "can/faults.h"
+#include "pic18/sfr_map.h"
+
+#include <deque>
 
 using namespace pic18;
 using namespace pic18::test;
@@ -24,6 +27,17 @@ std::string disconnect(MasterBench &b, int unit, uint64_t from, uint64_t to = 0)
     if (to)
         spec += ":to=" + std::to_string(b.master().can().to_ns(to)) + "ns";
     return spec;
+}
+
+// The ISR_EXTRA_TCY=3000 variant takes a command only a byte per pass: a
+// byte every 3 ms (a pass is about 3 400 Tcy).
+std::string slow_isr_firmware() { return std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"; }
+
+void send_slowly(MasterBench &b, const Message &m) {
+    for (uint8_t byte : m) {
+        b.send(std::vector<uint8_t>{byte});
+        b.run_until(b.now() + 3 * kTcyPerMs);
+    }
 }
 
 } // namespace
@@ -174,8 +188,7 @@ TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
 // restarted the receiver: a command sent slowly, a byte every 3 ms (one
 // byte per pass), is then answered.
 TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
-    MasterBench b(
-        {.units = 1, .pc_baud = 0, .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
+    MasterBench b({.units = 1, .pc_baud = 0, .master_firmware = slow_isr_firmware()});
     b.run_until(kStartCycle);
     uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
     ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 4 * kFrameTcy));
@@ -184,10 +197,7 @@ TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
     b.run_until(b.now() + kGapTcy + kTcyPerMs); // any rest of the broken command cut short
     std::size_t before = b.received().size() / SERIAL_FRAME_BYTES * SERIAL_FRAME_BYTES;
     uint64_t overruns = b.master().usart().stats().overruns;
-    for (uint8_t byte : Message{CMD_TEST, 0, 0, 0, 0, 0}) {
-        b.send(std::vector<uint8_t>{byte});
-        b.run_until(b.now() + 3 * kTcyPerMs);
-    }
+    send_slowly(b, Message{CMD_TEST, 0, 0, 0, 0, 0});
     ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + 4 * kFrameTcy));
     EXPECT_EQ(b.reply(before / SERIAL_FRAME_BYTES), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5}));
     EXPECT_EQ(b.master().usart().stats().overruns, overruns);
@@ -219,4 +229,54 @@ TEST(MasterErrors, BusOffDuringARequestIsReportedOnceTheModuleIsBack) {
     const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
     EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_BUSOFF, 0, 0, 0x01, 0x35}));
     EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x01, 0x00}));
+}
+
+namespace {
+
+// A node with nothing to send of its own: the babble faults take it over.
+struct QuietNode : can::Controller {
+    std::optional<can::Frame> next_frame(uint64_t) override { return std::nullopt; }
+};
+
+} // namespace
+
+// Sensor packets babbled back to back (one every 111 bit times at least,
+// 1 110 Tcy) into an ISR 3 000 Tcy slower (variant ISR_EXTRA_TCY): the
+// pass that takes a frame out of its buffer is still running when the next
+// two complete, so the second finds the buffer full and is lost, RXB0OVFL
+// for 0x111 (SCU 1's sensor packet 0, RXB0), RXB1OVFL for 0x119 (packet 1,
+// RXB1).  READCANSTAT's COMSTAT byte reports both (0x80 | 0x40) with an
+// active state (overflows are not error states) and no counted error;
+// canClearStatus then clears them in COMSTAT, so the next READCANSTAT
+// reports nothing.  The commands go a byte every 3 ms, as the variant
+// needs.
+TEST(MasterErrors, ReceiveOverflowsAreReportedOnceAndCleared) {
+    MasterBench b({.units = 0, .pc_baud = 0, .master_firmware = slow_isr_firmware()});
+    QuietNode quiet;
+    const int babbler = b.bus().attach(quiet);
+    auto babble = [&](uint32_t id, uint64_t from) {
+        b.bus().add_fault(
+            can::parse_fault("babble:node=" + std::to_string(babbler) + ":id=" + std::to_string(id) +
+                             ":data=0011223344556677:from=" + std::to_string(b.master().can().to_ns(from)) +
+                             "ns:to=" + std::to_string(b.master().can().to_ns(from + kTcyPerMs)) + "ns"));
+    };
+    babble(PROTO_ID(PROTO_KIND_SENS0, 1), kStartCycle);
+    babble(PROTO_ID(PROTO_KIND_SENS1, 1), kStartCycle + 2 * kTcyPerMs);
+    b.run_until(kStartCycle + 4 * kTcyPerMs);
+    constexpr uint8_t kRxb0ovfl = 1u << bits::COMSTAT::RXB0OVFL, kRxb1ovfl = 1u << bits::COMSTAT::RXB1OVFL;
+    ASSERT_EQ(b.master().bus().read(sfr::COMSTAT), kRxb0ovfl | kRxb1ovfl);
+    const uint64_t overflows = b.master().can().stats().overflows;
+    EXPECT_GT(overflows, 0u);
+
+    const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
+    for (const Message &expected : {Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x00, kRxb0ovfl | kRxb1ovfl},
+                                    Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x00, 0x00}}) {
+        std::size_t before = b.received().size();
+        send_slowly(b, readcanstat);
+        ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + kReplyWithin));
+        Message got = b.reply(before / SERIAL_FRAME_BYTES);
+        EXPECT_EQ(got, expected) << hex(got);
+        EXPECT_EQ(b.master().bus().read(sfr::COMSTAT), 0x00);
+    }
+    EXPECT_EQ(b.master().can().stats().overflows, overflows) << "no frame after the babbles";
 }
