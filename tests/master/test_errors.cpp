@@ -280,3 +280,45 @@ TEST(MasterErrors, ReceiveOverflowsAreReportedOnceAndCleared) {
     }
     EXPECT_EQ(b.master().can().stats().overflows, overflows) << "no frame after the babbles";
 }
+
+// A PC that does not wait for replies: READJOINT, then an APPLYJOINT and
+// one more byte (a next command's first) back to back.  The APPLYJOINT
+// ends while the READJOINT's CAN request is outstanding, so it waits
+// (G6); the byte after it comes while it still waits, which makes it bad
+// (G5) and is dropped.  The replies, byte for byte: the READJOINT's, then
+// MESSAGE_RXERROR with the APPLYJOINT's bytes 1..5; the APPLYJOINT is not
+// served (no second actuation packet), the dropped byte starts no command
+// (nothing more after the gap), and the next command is in step: a
+// READJOINT, whose actuation packet carries no durations.
+TEST(MasterErrors, ByteWhileACommandWaitsMakesItAReceptionError) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    const Message read{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0};
+    const Message apply{CMD_APPLYJOINT, 0, APPLY_DURATION, 10, 20, 30};
+    b.send(read);
+    b.send(apply);
+    const uint64_t extra_end = b.send(std::vector<uint8_t>{CMD_TEST});
+    ASSERT_TRUE(b.run_until_received(2 * SERIAL_FRAME_BYTES, extra_end + kReplyWithin));
+    // The waiting command is served once the reply's 6th byte is in TXREG,
+    // at the 5th's start bit at the earliest, 2 byte times before the
+    // reply ends; the extra byte's RCIF came before that.
+    ASSERT_LT(extra_end - kRcifBeforeEnd, b.reply_end(0) - 2 * kByteTcy);
+    std::vector<BusFrame> sent = actuations(b, 0);
+    ASSERT_EQ(sent.size(), 1u);
+    EXPECT_EQ(sent[0].frame.id, PROTO_ID(PROTO_KIND_ACT0, 0));
+    const BusFrame answer = answers(b, 0).at(0);
+    const uint8_t *s = answer.frame.data.data();
+    EXPECT_EQ(b.reply(0),
+              (Message{CMD_READJOINT, 0, s[SENS0_STATE], s[SENS0_POS(0)], s[SENS0_POS(1)], s[SENS0_POS(2)]}))
+        << hex(b.reply(0));
+    EXPECT_EQ(b.reply(1), with_code(apply, MESSAGE_RXERROR)) << hex(b.reply(1));
+    b.run_until(extra_end + kGapTcy + 2 * kFrameTcy);
+    EXPECT_EQ(b.received().size(), 2u * SERIAL_FRAME_BYTES);
+    EXPECT_TRUE(actuations(b, answer.cycle).empty());
+    const uint64_t from = b.now();
+    EXPECT_EQ(transact(b, read).reply[MSG_CODE], CMD_READJOINT);
+    sent = actuations(b, from);
+    ASSERT_EQ(sent.size(), 1u);
+    for (int i = 0; i < PROTO_N_SERVOS; ++i)
+        EXPECT_EQ(sent[0].frame.data[ACT0_TICKS(i)], 0) << "servo " << i;
+}
