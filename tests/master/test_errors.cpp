@@ -322,3 +322,87 @@ TEST(MasterErrors, ByteWhileACommandWaitsMakesItAReceptionError) {
     for (int i = 0; i < PROTO_N_SERVOS; ++i)
         EXPECT_EQ(sent[0].frame.data[ACT0_TICKS(i)], 0) << "servo " << i;
 }
+
+namespace {
+
+// SCU 0 as a broken unit would be: each actuation packet to it is answered,
+// 0.1 ms after its delivery (about a slave's lowISR), by frames the master
+// must not take for the answer: the right identifier with 7 bytes, the
+// other sensor packet with the request's sequence number (the wrong kind),
+// and the right kind from SCU 1; then, if `answer`, the right answer.
+struct BadAnswers : can::Controller {
+    can::Bus &bus;
+    const int node;
+    bool malformed = true, answer = false;
+    can::Frame good0, good1; // sensor packets 0 and 1; the sequence number is set here
+    std::deque<can::Frame> out;
+
+    explicit BadAnswers(can::Bus &b) : bus(b), node(b.attach(*this)) {}
+    static can::Frame frame(uint32_t id, uint8_t dlc, std::array<uint8_t, PROTO_DLC> data) {
+        can::Frame f;
+        f.id = id;
+        f.dlc = dlc;
+        f.data = data;
+        return f;
+    }
+    std::optional<can::Frame> next_frame(uint64_t) override {
+        if (out.empty())
+            return std::nullopt;
+        return out.front();
+    }
+    void on_transmitted(uint64_t, const can::Frame &) override { out.pop_front(); }
+    void on_received(uint64_t when, const can::Frame &f) override {
+        if (!PROTO_ID_VALID(f.id) || PROTO_ID_KIND(f.id) > PROTO_KIND_ACT1 || PROTO_ID_SCU(f.id) != 0)
+            return;
+        const uint8_t packet = static_cast<uint8_t>(PROTO_ID_KIND(f.id)), seq = f.data[ACT0_SEQ];
+        const uint32_t kind = PROTO_KIND_SENS0 + packet, other = PROTO_KIND_SENS0 + (packet ^ 1);
+        if (malformed) {
+            out.push_back(frame(PROTO_ID(kind, 0), PROTO_DLC - 1, {0x40, 11, 12, 13, 14, 15, 16, seq}));
+            out.push_back(frame(PROTO_ID(other, 0), PROTO_DLC, {0x41, 21, 22, 23, 24, 25, 26, seq}));
+            out.push_back(frame(PROTO_ID(kind, 1), PROTO_DLC, {0x42, 31, 32, 33, 34, 35, 36, seq}));
+        }
+        if (answer) {
+            can::Frame g = packet ? good1 : good0;
+            g.data[SENS0_SEQ] = seq;
+            out.push_back(g);
+        }
+        bus.frame_ready(node, when + 100'000);
+    }
+};
+
+} // namespace
+
+// Malformed answers are ignored.  READJOINT positions answered by the
+// three bad frames only: none completes the request, MESSAGE_CANERROR after
+// CAN_TRIES attempts.  Then READJOINT velocities answered by the good
+// sensor packet 1 only: its state byte, the last sensor packet 0 kept for
+// SCU 0, is still 0, so the 7-byte ones were not kept (the wrong-kind and
+// wrong-SCU frames, 8 bytes, are kept but complete nothing, G12).  Last,
+// READJOINT currents answered by the bad frames, then the good one: the
+// reply is the good one's, byte for byte, at the first attempt.
+TEST(MasterErrors, MalformedAnswersAreIgnored) {
+    MasterBench b({.units = 0});
+    BadAnswers unit(b.bus());
+    unit.good0 = BadAnswers::frame(PROTO_ID(PROTO_KIND_SENS0, 0), PROTO_DLC, {0x46, 5, 6, 7, 33, 44, 55, 0});
+    unit.good1 = BadAnswers::frame(PROTO_ID(PROTO_KIND_SENS1, 0), PROTO_DLC, {1, 2, 3, 128, 129, 130, 131, 0});
+
+    const Message positions{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0};
+    Exchange x = transact(b, positions);
+    EXPECT_EQ(x.reply, with_code(positions, MESSAGE_CANERROR)) << hex(x.reply);
+    EXPECT_EQ(b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 0)).size(), static_cast<std::size_t>(CAN_TRIES));
+    EXPECT_EQ(answers(b, 0).size(), 3u * CAN_TRIES) << "every bad frame delivered";
+
+    unit.malformed = false;
+    unit.answer = true;
+    x = transact(b, {CMD_READJOINT, 0, JOINT_VELOCITY, 0, 0, 0});
+    EXPECT_EQ(x.reply, (Message{CMD_READJOINT, JOINT_VELOCITY << READJOINT_PARAM_SHIFT, 0x00, 1, 2, 3}))
+        << hex(x.reply);
+
+    unit.malformed = true;
+    const uint64_t from = b.now();
+    x = transact(b, {CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0});
+    EXPECT_EQ(x.reply, (Message{CMD_READJOINT, JOINT_CURRENT << READJOINT_PARAM_SHIFT, 0x46, 33, 44, 55}))
+        << hex(x.reply);
+    EXPECT_EQ(actuations(b, from).size(), 1u) << "answered at the first attempt";
+    EXPECT_EQ(answers(b, from).size(), 4u);
+}
