@@ -142,8 +142,11 @@ static bool answersRequest(byte scu, byte buffer, byte seq) {
 bool canReceiveMsg(byte buffer) {
     CANMessage msg;
     byte scu, i;
+    /* A remote frame has no data field: the buffer's data bytes are not
+     * its own. */
+    bool remote = buffer ? RXB1CONbits.RXRTRRO : RXB0CONbits.RXRTRRO;
     bool got = buffer ? myCANReceiveMessage1(&msg) : myCANReceiveMessage0(&msg);
-    if (!got || msg.dlc != PROTO_DLC || PROTO_ID_KIND(msg.id) != PROTO_KIND_SENS0 + buffer)
+    if (!got || remote || msg.dlc != PROTO_DLC || PROTO_ID_KIND(msg.id) != PROTO_KIND_SENS0 + buffer)
         return false;
     scu = PROTO_ID_SCU(msg.id);
     for (i = 0; i < PROTO_DLC; i++)

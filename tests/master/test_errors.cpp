@@ -224,7 +224,7 @@ TEST(MasterErrors, BusOffDuringARequestIsReportedOnceTheModuleIsBack) {
     EXPECT_EQ(sent[0].frame.data[ACT0_SEQ], 1) << "the second attempt";
     EXPECT_GT(sent[0].cycle, noise_end);
     EXPECT_GE(x.latency(), kAnswerTcy);
-    EXPECT_EQ(x.latency(), 34731u) << "snapshot";
+    EXPECT_EQ(x.latency(), 34744u) << "snapshot";
     // COMSTAT seen: TXBO, TXBP, TXWARN, EWARN.
     const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
     EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_BUSOFF, 0, 0, 0x01, 0x35}));
@@ -327,9 +327,11 @@ namespace {
 
 // SCU 0 as a broken unit would be: each actuation packet to it is answered,
 // 0.1 ms after its delivery (about a slave's lowISR), by frames the master
-// must not take for the answer: the right identifier with 7 bytes, the
-// other sensor packet with the request's sequence number (the wrong kind),
-// and the right kind from SCU 1; then, if `answer`, the right answer.
+// must not take for the answer: a remote frame with the right identifier
+// (its data field, absent, reads 0 in the buffer: the sequence number of
+// the first request), the right identifier with 7 bytes, the other sensor
+// packet with the request's sequence number (the wrong kind), and the
+// right kind from SCU 1; then, if `answer`, the right answer.
 struct BadAnswers : can::Controller {
     can::Bus &bus;
     const int node;
@@ -357,6 +359,9 @@ struct BadAnswers : can::Controller {
         const uint8_t packet = static_cast<uint8_t>(PROTO_ID_KIND(f.id)), seq = f.data[ACT0_SEQ];
         const uint32_t kind = PROTO_KIND_SENS0 + packet, other = PROTO_KIND_SENS0 + (packet ^ 1);
         if (malformed) {
+            can::Frame remote = frame(PROTO_ID(kind, 0), PROTO_DLC, {});
+            remote.remote = true;
+            out.push_back(remote);
             out.push_back(frame(PROTO_ID(kind, 0), PROTO_DLC - 1, {0x40, 11, 12, 13, 14, 15, 16, seq}));
             out.push_back(frame(PROTO_ID(other, 0), PROTO_DLC, {0x41, 21, 22, 23, 24, 25, 26, seq}));
             out.push_back(frame(PROTO_ID(kind, 1), PROTO_DLC, {0x42, 31, 32, 33, 34, 35, 36, seq}));
@@ -373,7 +378,7 @@ struct BadAnswers : can::Controller {
 } // namespace
 
 // Malformed answers are ignored.  READJOINT positions answered by the
-// three bad frames only: none completes the request, MESSAGE_CANERROR after
+// four bad frames only: none completes the request, MESSAGE_CANERROR after
 // CAN_TRIES attempts.  Then READJOINT velocities answered by the good
 // sensor packet 1 only: its state byte, the last sensor packet 0 kept for
 // SCU 0, is still 0, so the 7-byte ones were not kept (the wrong-kind and
@@ -390,7 +395,7 @@ TEST(MasterErrors, MalformedAnswersAreIgnored) {
     Exchange x = transact(b, positions);
     EXPECT_EQ(x.reply, with_code(positions, MESSAGE_CANERROR)) << hex(x.reply);
     EXPECT_EQ(b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 0)).size(), static_cast<std::size_t>(CAN_TRIES));
-    EXPECT_EQ(answers(b, 0).size(), 3u * CAN_TRIES) << "every bad frame delivered";
+    EXPECT_EQ(answers(b, 0).size(), 4u * CAN_TRIES) << "every bad frame delivered";
 
     unit.malformed = false;
     unit.answer = true;
@@ -404,5 +409,5 @@ TEST(MasterErrors, MalformedAnswersAreIgnored) {
     EXPECT_EQ(x.reply, (Message{CMD_READJOINT, JOINT_CURRENT << READJOINT_PARAM_SHIFT, 0x46, 33, 44, 55}))
         << hex(x.reply);
     EXPECT_EQ(actuations(b, from).size(), 1u) << "answered at the first attempt";
-    EXPECT_EQ(answers(b, from).size(), 4u);
+    EXPECT_EQ(answers(b, from).size(), 5u);
 }

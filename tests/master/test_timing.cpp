@@ -39,14 +39,14 @@ TEST(MasterTiming, RoundTripOfEachCommand) {
     const Case cases[] = {
         {{CMD_TEST, 0, 0, 0, 0, 0}, 5645, 408},
         {{CMD_READCANSTAT, 0, 0, 0, 0, 0}, 5677, 440},
-        {{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0}, 10391, 913},
-        {{CMD_READJOINT, 0, JOINT_VELOCITY, 0, 0, 0}, 10155, 1035},
-        {{CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0}, 10391, 913},
-        {{CMD_READSPECIAL, 0, 0, 0, 0, 0}, 10108, 1024},
-        {{CMD_APPLYJOINT, 0, APPLY_POSITION, 10, 20, 30}, 10614, 1084},
-        {{CMD_APPLYJOINT, 0, APPLY_DURATION, 10, 20, 30}, 10564, 1036},
-        {{CMD_APPLYCONTROL, 0, CONTROL_KP, 8, 8, 8}, 10146, 1045},
-        {{CMD_APPLYCONTROL, 0, CONTROL_ON, 1, 1, 1}, 15044, 1218},
+        {{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0}, 10404, 913},
+        {{CMD_READJOINT, 0, JOINT_VELOCITY, 0, 0, 0}, 10168, 1035},
+        {{CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0}, 10404, 913},
+        {{CMD_READSPECIAL, 0, 0, 0, 0, 0}, 10121, 1024},
+        {{CMD_APPLYJOINT, 0, APPLY_POSITION, 10, 20, 30}, 10627, 1084},
+        {{CMD_APPLYJOINT, 0, APPLY_DURATION, 10, 20, 30}, 10577, 1036},
+        {{CMD_APPLYCONTROL, 0, CONTROL_KP, 8, 8, 8}, 10159, 1045},
+        {{CMD_APPLYCONTROL, 0, CONTROL_ON, 1, 1, 1}, 15077, 1231},
         {{CMD_APPLYJOINT, 9, APPLY_POSITION, 0, 0, 0}, 5694, 457}, // MESSAGE_INVREQ
         {{0x44, 0, 0, 0, 0, 0}, 5708, 471},                        // unknown: MESSAGE_RXERROR
     };
@@ -87,8 +87,8 @@ TEST(MasterTiming, ReadJointOverTheSlavesPeriod) {
         lo = std::min(lo, x.latency());
         hi = std::max(hi, x.latency());
     }
-    EXPECT_EQ(lo, 10351u) << "snapshot";
-    EXPECT_EQ(hi, 11701u) << "snapshot";
+    EXPECT_EQ(lo, 10364u) << "snapshot";
+    EXPECT_EQ(hi, 11714u) << "snapshot";
 }
 
 namespace {
@@ -178,8 +178,8 @@ TEST(MasterTiming, PipelinedPollingOfEightUnitsLosesNothing) {
     EXPECT_LT(longest, 2 * kByteTcy);
     const IsrStats &isr = b.master().irq().stats(Vector::High);
     EXPECT_EQ(sent.size(), 232u) << "snapshot";
-    EXPECT_EQ(longest, 844u) << "snapshot";
+    EXPECT_EQ(longest, 837u) << "snapshot";
     EXPECT_EQ(isr.max_cycles, 1019u) << "snapshot";
-    EXPECT_EQ(isr.worst_latency, 834u) << "snapshot";
-    EXPECT_EQ(isr.total_cycles, 605164u) << "snapshot";
+    EXPECT_EQ(isr.worst_latency, 827u) << "snapshot";
+    EXPECT_EQ(isr.total_cycles, 606809u) << "snapshot";
 }
