@@ -1,7 +1,9 @@
 // The master's error replies: a command cut short by an inter-byte gap, a
-// far end at the wrong baud (framing errors), a unit that does not answer
-// (MESSAGE_CANERROR after CAN_TRIES attempts of CAN_ANSWER_MS), and
-// READCANSTAT's read-and-clear of the master's CAN error state.
+// far end at the wrong baud (framing errors), a byte past a waiting
+// command, a unit that does not answer (MESSAGE_CANERROR after CAN_TRIES
+// attempts of CAN_ANSWER_MS) or answers with malformed frames, and
+// READCANSTAT's read-and-clear of the master's CAN error state and its
+// receive overflows.
 #include "exchange.h"
 
 #include "can/faults.h"
