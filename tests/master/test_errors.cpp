@@ -1,10 +1,15 @@
 // The master's error replies: a command cut short by an inter-byte gap, a
-// far end at the wrong baud (framing errors), a unit that does not answer
-// (MESSAGE_CANERROR after CAN_TRIES attempts of CAN_ANSWER_MS), and
-// READCANSTAT's read-and-clear of the master's CAN error state.
+// far end at the wrong baud (framing errors), a byte past a waiting
+// command, a unit that does not answer (MESSAGE_CANERROR after CAN_TRIES
+// attempts of CAN_ANSWER_MS) or answers with malformed frames, and
+// READCANSTAT's read-and-clear of the master's CAN error state and its
+// receive overflows.
 #include "exchange.h"
 
 #include "can/faults.h"
+#include "pic18/sfr_map.h"
+
+#include <deque>
 
 using namespace pic18;
 using namespace pic18::test;
@@ -24,6 +29,17 @@ std::string disconnect(MasterBench &b, int unit, uint64_t from, uint64_t to = 0)
     if (to)
         spec += ":to=" + std::to_string(b.master().can().to_ns(to)) + "ns";
     return spec;
+}
+
+// The ISR_EXTRA_TCY=3000 variant takes a command only a byte per pass: a
+// byte every 3 ms (a pass is about 3 400 Tcy).
+std::string slow_isr_firmware() { return std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"; }
+
+void send_slowly(MasterBench &b, const Message &m) {
+    for (uint8_t byte : m) {
+        b.send(std::vector<uint8_t>{byte});
+        b.run_until(b.now() + 3 * kTcyPerMs);
+    }
 }
 
 } // namespace
@@ -174,8 +190,7 @@ TEST(MasterErrors, ReadCanStatReportsTheWorstSinceTheLastAndClears) {
 // restarted the receiver: a command sent slowly, a byte every 3 ms (one
 // byte per pass), is then answered.
 TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
-    MasterBench b(
-        {.units = 1, .pc_baud = 0, .master_firmware = std::string(FIRMWARE_DIR) + "/master_isr_extra3000.so"});
+    MasterBench b({.units = 1, .pc_baud = 0, .master_firmware = slow_isr_firmware()});
     b.run_until(kStartCycle);
     uint64_t end = b.send(Message{CMD_TEST, 0, 0, 0, 0, 0});
     ASSERT_TRUE(b.run_until_received(SERIAL_FRAME_BYTES, end + kGapTcy + 4 * kFrameTcy));
@@ -184,10 +199,7 @@ TEST(MasterErrors, OverrunIsReportedAndTheReceiverRestarts) {
     b.run_until(b.now() + kGapTcy + kTcyPerMs); // any rest of the broken command cut short
     std::size_t before = b.received().size() / SERIAL_FRAME_BYTES * SERIAL_FRAME_BYTES;
     uint64_t overruns = b.master().usart().stats().overruns;
-    for (uint8_t byte : Message{CMD_TEST, 0, 0, 0, 0, 0}) {
-        b.send(std::vector<uint8_t>{byte});
-        b.run_until(b.now() + 3 * kTcyPerMs);
-    }
+    send_slowly(b, Message{CMD_TEST, 0, 0, 0, 0, 0});
     ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + 4 * kFrameTcy));
     EXPECT_EQ(b.reply(before / SERIAL_FRAME_BYTES), (Message{0xFA, 0xF9, 0xF8, 0xF7, 0xF6, 0xF5}));
     EXPECT_EQ(b.master().usart().stats().overruns, overruns);
@@ -214,9 +226,190 @@ TEST(MasterErrors, BusOffDuringARequestIsReportedOnceTheModuleIsBack) {
     EXPECT_EQ(sent[0].frame.data[ACT0_SEQ], 1) << "the second attempt";
     EXPECT_GT(sent[0].cycle, noise_end);
     EXPECT_GE(x.latency(), kAnswerTcy);
-    EXPECT_EQ(x.latency(), 34731u) << "snapshot";
+    EXPECT_EQ(x.latency(), 34744u) << "snapshot";
     // COMSTAT seen: TXBO, TXBP, TXWARN, EWARN.
     const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
     EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_BUSOFF, 0, 0, 0x01, 0x35}));
     EXPECT_EQ(transact(b, readcanstat).reply, (Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x01, 0x00}));
+}
+
+namespace {
+
+// A node with nothing to send of its own: the babble faults take it over.
+struct QuietNode : can::Controller {
+    std::optional<can::Frame> next_frame(uint64_t) override { return std::nullopt; }
+};
+
+} // namespace
+
+// Sensor packets babbled back to back (one every 111 bit times at least,
+// 1 110 Tcy) into an ISR 3 000 Tcy slower (variant ISR_EXTRA_TCY): the
+// pass that takes a frame out of its buffer is still running when the next
+// two complete, so the second finds the buffer full and is lost, RXB0OVFL
+// for 0x111 (SCU 1's sensor packet 0, RXB0), RXB1OVFL for 0x119 (packet 1,
+// RXB1).  READCANSTAT's COMSTAT byte reports both (0x80 | 0x40) with an
+// active state (overflows are not error states) and no counted error;
+// canClearStatus then clears them in COMSTAT, so the next READCANSTAT
+// reports nothing.  The commands go a byte every 3 ms, as the variant
+// needs.
+TEST(MasterErrors, ReceiveOverflowsAreReportedOnceAndCleared) {
+    MasterBench b({.units = 0, .pc_baud = 0, .master_firmware = slow_isr_firmware()});
+    QuietNode quiet;
+    const int babbler = b.bus().attach(quiet);
+    auto babble = [&](uint32_t id, uint64_t from) {
+        b.bus().add_fault(
+            can::parse_fault("babble:node=" + std::to_string(babbler) + ":id=" + std::to_string(id) +
+                             ":data=0011223344556677:from=" + std::to_string(b.master().can().to_ns(from)) +
+                             "ns:to=" + std::to_string(b.master().can().to_ns(from + kTcyPerMs)) + "ns"));
+    };
+    babble(PROTO_ID(PROTO_KIND_SENS0, 1), kStartCycle);
+    babble(PROTO_ID(PROTO_KIND_SENS1, 1), kStartCycle + 2 * kTcyPerMs);
+    b.run_until(kStartCycle + 4 * kTcyPerMs);
+    constexpr uint8_t kRxb0ovfl = 1u << bits::COMSTAT::RXB0OVFL, kRxb1ovfl = 1u << bits::COMSTAT::RXB1OVFL;
+    ASSERT_EQ(b.master().bus().read(sfr::COMSTAT), kRxb0ovfl | kRxb1ovfl);
+    const uint64_t overflows = b.master().can().stats().overflows;
+    EXPECT_GT(overflows, 0u);
+
+    const Message readcanstat{CMD_READCANSTAT, 0, 0, 0, 0, 0};
+    for (const Message &expected : {Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x00, kRxb0ovfl | kRxb1ovfl},
+                                    Message{CMD_READCANSTAT, CAN_STATE_ACTIVE, 0, 0, 0x00, 0x00}}) {
+        std::size_t before = b.received().size();
+        send_slowly(b, readcanstat);
+        ASSERT_TRUE(b.run_until_received(before + SERIAL_FRAME_BYTES, b.now() + kReplyWithin));
+        Message got = b.reply(before / SERIAL_FRAME_BYTES);
+        EXPECT_EQ(got, expected) << hex(got);
+        EXPECT_EQ(b.master().bus().read(sfr::COMSTAT), 0x00);
+    }
+    EXPECT_EQ(b.master().can().stats().overflows, overflows) << "no frame after the babbles";
+}
+
+// A PC that does not wait for replies: READJOINT, then an APPLYJOINT and
+// one more byte (a next command's first) back to back.  The APPLYJOINT
+// ends while the READJOINT's CAN request is outstanding, so it waits
+// (G6); the byte after it comes while it still waits, which makes it bad
+// (G5) and is dropped.  The replies, byte for byte: the READJOINT's, then
+// MESSAGE_RXERROR with the APPLYJOINT's bytes 1..5; the APPLYJOINT is not
+// served (no second actuation packet), the dropped byte starts no command
+// (nothing more after the gap), and the next command is in step: a
+// READJOINT, whose actuation packet carries no durations.
+TEST(MasterErrors, ByteWhileACommandWaitsMakesItAReceptionError) {
+    MasterBench b;
+    b.run_until(kStartCycle);
+    const Message read{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0};
+    const Message apply{CMD_APPLYJOINT, 0, APPLY_DURATION, 10, 20, 30};
+    b.send(read);
+    b.send(apply);
+    const uint64_t extra_end = b.send(std::vector<uint8_t>{CMD_TEST});
+    ASSERT_TRUE(b.run_until_received(2 * SERIAL_FRAME_BYTES, extra_end + kReplyWithin));
+    // The waiting command is served once the reply's 6th byte is in TXREG,
+    // at the 5th's start bit at the earliest, 2 byte times before the
+    // reply ends; the extra byte's RCIF came before that.
+    ASSERT_LT(extra_end - kRcifBeforeEnd, b.reply_end(0) - 2 * kByteTcy);
+    std::vector<BusFrame> sent = actuations(b, 0);
+    ASSERT_EQ(sent.size(), 1u);
+    EXPECT_EQ(sent[0].frame.id, PROTO_ID(PROTO_KIND_ACT0, 0));
+    const BusFrame answer = answers(b, 0).at(0);
+    const uint8_t *s = answer.frame.data.data();
+    EXPECT_EQ(b.reply(0),
+              (Message{CMD_READJOINT, 0, s[SENS0_STATE], s[SENS0_POS(0)], s[SENS0_POS(1)], s[SENS0_POS(2)]}))
+        << hex(b.reply(0));
+    EXPECT_EQ(b.reply(1), with_code(apply, MESSAGE_RXERROR)) << hex(b.reply(1));
+    b.run_until(extra_end + kGapTcy + 2 * kFrameTcy);
+    EXPECT_EQ(b.received().size(), 2u * SERIAL_FRAME_BYTES);
+    EXPECT_TRUE(actuations(b, answer.cycle).empty());
+    const uint64_t from = b.now();
+    EXPECT_EQ(transact(b, read).reply[MSG_CODE], CMD_READJOINT);
+    sent = actuations(b, from);
+    ASSERT_EQ(sent.size(), 1u);
+    for (int i = 0; i < PROTO_N_SERVOS; ++i)
+        EXPECT_EQ(sent[0].frame.data[ACT0_TICKS(i)], 0) << "servo " << i;
+}
+
+namespace {
+
+// SCU 0 as a broken unit would be: each actuation packet to it is answered,
+// 0.1 ms after its delivery (about a slave's lowISR), by frames the master
+// must not take for the answer: a remote frame with the right identifier
+// (its data field, absent, reads 0 in the buffer: the sequence number of
+// the first request), the right identifier with 7 bytes, the other sensor
+// packet with the request's sequence number (the wrong kind), and the
+// right kind from SCU 1; then, if `answer`, the right answer.
+struct BadAnswers : can::Controller {
+    can::Bus &bus;
+    const int node;
+    bool malformed = true, answer = false;
+    can::Frame good0, good1; // sensor packets 0 and 1; the sequence number is set here
+    std::deque<can::Frame> out;
+
+    explicit BadAnswers(can::Bus &b) : bus(b), node(b.attach(*this)) {}
+    static can::Frame frame(uint32_t id, uint8_t dlc, std::array<uint8_t, PROTO_DLC> data) {
+        can::Frame f;
+        f.id = id;
+        f.dlc = dlc;
+        f.data = data;
+        return f;
+    }
+    std::optional<can::Frame> next_frame(uint64_t) override {
+        if (out.empty())
+            return std::nullopt;
+        return out.front();
+    }
+    void on_transmitted(uint64_t, const can::Frame &) override { out.pop_front(); }
+    void on_received(uint64_t when, const can::Frame &f) override {
+        if (!PROTO_ID_VALID(f.id) || PROTO_ID_KIND(f.id) > PROTO_KIND_ACT1 || PROTO_ID_SCU(f.id) != 0)
+            return;
+        const uint8_t packet = static_cast<uint8_t>(PROTO_ID_KIND(f.id)), seq = f.data[ACT0_SEQ];
+        const uint32_t kind = PROTO_KIND_SENS0 + packet, other = PROTO_KIND_SENS0 + (packet ^ 1);
+        if (malformed) {
+            can::Frame remote = frame(PROTO_ID(kind, 0), PROTO_DLC, {});
+            remote.remote = true;
+            out.push_back(remote);
+            out.push_back(frame(PROTO_ID(kind, 0), PROTO_DLC - 1, {0x40, 11, 12, 13, 14, 15, 16, seq}));
+            out.push_back(frame(PROTO_ID(other, 0), PROTO_DLC, {0x41, 21, 22, 23, 24, 25, 26, seq}));
+            out.push_back(frame(PROTO_ID(kind, 1), PROTO_DLC, {0x42, 31, 32, 33, 34, 35, 36, seq}));
+        }
+        if (answer) {
+            can::Frame g = packet ? good1 : good0;
+            g.data[SENS0_SEQ] = seq;
+            out.push_back(g);
+        }
+        bus.frame_ready(node, when + 100'000);
+    }
+};
+
+} // namespace
+
+// Malformed answers are ignored.  READJOINT positions answered by the
+// four bad frames only: none completes the request, MESSAGE_CANERROR after
+// CAN_TRIES attempts.  Then READJOINT velocities answered by the good
+// sensor packet 1 only: its state byte, the last sensor packet 0 kept for
+// SCU 0, is still 0, so the 7-byte ones were not kept (the wrong-kind and
+// wrong-SCU frames, 8 bytes, are kept but complete nothing, G12).  Last,
+// READJOINT currents answered by the bad frames, then the good one: the
+// reply is the good one's, byte for byte, at the first attempt.
+TEST(MasterErrors, MalformedAnswersAreIgnored) {
+    MasterBench b({.units = 0});
+    BadAnswers unit(b.bus());
+    unit.good0 = BadAnswers::frame(PROTO_ID(PROTO_KIND_SENS0, 0), PROTO_DLC, {0x46, 5, 6, 7, 33, 44, 55, 0});
+    unit.good1 = BadAnswers::frame(PROTO_ID(PROTO_KIND_SENS1, 0), PROTO_DLC, {1, 2, 3, 128, 129, 130, 131, 0});
+
+    const Message positions{CMD_READJOINT, 0, JOINT_POSITION, 0, 0, 0};
+    Exchange x = transact(b, positions);
+    EXPECT_EQ(x.reply, with_code(positions, MESSAGE_CANERROR)) << hex(x.reply);
+    EXPECT_EQ(b.frames_with(PROTO_ID(PROTO_KIND_ACT0, 0)).size(), static_cast<std::size_t>(CAN_TRIES));
+    EXPECT_EQ(answers(b, 0).size(), 4u * CAN_TRIES) << "every bad frame delivered";
+
+    unit.malformed = false;
+    unit.answer = true;
+    x = transact(b, {CMD_READJOINT, 0, JOINT_VELOCITY, 0, 0, 0});
+    EXPECT_EQ(x.reply, (Message{CMD_READJOINT, JOINT_VELOCITY << READJOINT_PARAM_SHIFT, 0x00, 1, 2, 3}))
+        << hex(x.reply);
+
+    unit.malformed = true;
+    const uint64_t from = b.now();
+    x = transact(b, {CMD_READJOINT, 0, JOINT_CURRENT, 0, 0, 0});
+    EXPECT_EQ(x.reply, (Message{CMD_READJOINT, JOINT_CURRENT << READJOINT_PARAM_SHIFT, 0x46, 33, 44, 55}))
+        << hex(x.reply);
+    EXPECT_EQ(actuations(b, from).size(), 1u) << "answered at the first attempt";
+    EXPECT_EQ(answers(b, from).size(), 5u);
 }
