@@ -6,29 +6,16 @@
 #include "phua-sim/monitor.h"
 #include "phua-sim/options.h"
 #include "phua-sim/summary.h"
+#include "pic18sim/run_control.h"
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 using namespace phua;
 
 namespace {
-
-volatile std::sig_atomic_t g_stop_requested = 0;
-
-void request_stop(int) { g_stop_requested = 1; }
-
-// SIGINT/SIGTERM end the run at the next step boundary, with its outputs.
-void stop_on_signals() {
-    struct sigaction sa {};
-    sa.sa_handler = request_stop;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-}
 
 // Opened before the run, so an unwritable path is a usage error at once.
 std::unique_ptr<std::ofstream> open_output(const std::string &path) {
@@ -121,28 +108,6 @@ uint64_t run_length(pic18::Robot &robot, const PhuaOptions &o) {
     return static_cast<uint64_t>(std::max(1.0, std::round(*o.seconds / tcy_s)));
 }
 
-// A paced run sleeps in short steps, so that a signal stops it within 50 ms.
-void sleep_until_or_stopped(std::chrono::steady_clock::time_point when) {
-    constexpr auto kStep = std::chrono::milliseconds(50);
-    while (!g_stop_requested) {
-        auto now = std::chrono::steady_clock::now();
-        if (now >= when)
-            return;
-        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(when - now, kStep));
-    }
-}
-
-// Every MCU whose firmware faulted, one line each; true if any did.
-bool report_faults(pic18::Robot &robot) {
-    bool any = false;
-    for (const auto &m : robot.system().mcus())
-        if (const pic18::FirmwareFault *f = m->fault()) {
-            std::cerr << "phua-sim: " << f->what() << "\n";
-            any = true;
-        }
-    return any;
-}
-
 struct Run {
     pic18::Robot &robot;
     Monitor &monitor;
@@ -157,7 +122,7 @@ struct Run {
 void run_steps(Run &r, uint64_t end, std::chrono::steady_clock::time_point t0) {
     double tcy_s = static_cast<double>(r.robot.master().tcy_ps()) * 1e-12;
     uint64_t step = r.robot.cycles_per_ms();
-    while (r.robot.now() < end && !g_stop_requested) {
+    while (r.robot.now() < end && !pic18::stop_requested()) {
         uint64_t next = std::min(end, (r.robot.now() / step + 1) * step);
         r.robot.run_until(next);
         r.monitor.advance(next);
@@ -165,8 +130,9 @@ void run_steps(Run &r, uint64_t end, std::chrono::steady_clock::time_point t0) {
             r.trace->advance(next);
         r.link.pty->exchange(*r.link.line);
         if (r.pace > 0)
-            sleep_until_or_stopped(t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                            std::chrono::duration<double>(static_cast<double>(next) * tcy_s / r.pace)));
+            pic18::sleep_until_or_stopped(
+                t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(static_cast<double>(next) * tcy_s / r.pace)));
     }
 }
 
@@ -178,7 +144,7 @@ int run(const PhuaOptions &o) {
     Monitor monitor(robot, can_log.get());
     PtyLink link = attach_pty(robot, o);
     uint64_t end = run_length(robot, o);
-    stop_on_signals();
+    pic18::stop_on_signals();
     auto t0 = std::chrono::steady_clock::now();
     Run r{robot, monitor, trace.get(), link, o.pace};
     try {
@@ -186,7 +152,7 @@ int run(const PhuaOptions &o) {
     } catch (const pic18::FirmwareFault &) {
         // The run ends at the fault; its outputs are still written below.
     }
-    bool faulted = report_faults(robot);
+    bool faulted = pic18::report_faults("phua-sim", robot.system());
     uint64_t cycles = robot.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     monitor.advance(cycles);
@@ -197,7 +163,7 @@ int run(const PhuaOptions &o) {
     link.pty->exchange(*link.line);
     RunReport rep{cycles,
                   std::max(wall, 1e-9),
-                  g_stop_requested != 0,
+                  pic18::stop_requested(),
                   {link.pty->slave_name(), link.line->stats(), link.pty->dropped()},
                   o.can_log};
     if (o.json)

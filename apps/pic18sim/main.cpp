@@ -5,30 +5,17 @@
 #include "io/vcd_stream.h"
 #include "mcu/system.h"
 #include "pic18sim/options.h"
+#include "pic18sim/run_control.h"
 #include "pic18sim/summary.h"
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 using namespace pic18;
 
 namespace {
-
-volatile std::sig_atomic_t g_stop_requested = 0;
-
-void request_stop(int) { g_stop_requested = 1; }
-
-// SIGINT/SIGTERM end the run at the next window boundary, with its outputs.
-void stop_on_signals() {
-    struct sigaction sa {};
-    sa.sa_handler = request_stop;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-}
 
 // mcu0's USART wired to a pseudo-terminal through a bit-level far end.
 struct PtyLink {
@@ -138,29 +125,6 @@ std::unique_ptr<Trace> open_trace(System &sys, const RunnerOptions &o) {
     return t;
 }
 
-// A paced run sleeps in short steps, so that a signal stops it within 50 ms
-// however slow the pace (--pace 1e-9 would sleep for years).
-void sleep_until_or_stopped(std::chrono::steady_clock::time_point when) {
-    constexpr auto kStep = std::chrono::milliseconds(50);
-    while (!g_stop_requested) {
-        auto now = std::chrono::steady_clock::now();
-        if (now >= when)
-            return;
-        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(when - now, kStep));
-    }
-}
-
-// Every MCU whose firmware faulted, one line each; true if any did.
-bool report_faults(System &sys) {
-    bool any = false;
-    for (const auto &m : sys.mcus())
-        if (const FirmwareFault *f = m->fault()) {
-            std::cerr << "pic18sim: " << f->what() << "\n";
-            any = true;
-        }
-    return any;
-}
-
 int run(const RunnerOptions &o) {
     System sys;
     for (std::size_t i = 0; i < o.firmware.size(); ++i) {
@@ -179,7 +143,7 @@ int run(const RunnerOptions &o) {
     // the host enter there, and the paced run sleeps there until the wall
     // clock catches up.
     try {
-        while (sys.now() < end && !g_stop_requested) {
+        while (sys.now() < end && !stop_requested()) {
             uint64_t next = std::min(end, sys.now() + System::kDefaultWindow);
             sys.run_until(next);
             if (trace)
@@ -194,7 +158,7 @@ int run(const RunnerOptions &o) {
     } catch (const FirmwareFault &) {
         // The run ends at the fault; its outputs are still written below.
     }
-    bool faulted = report_faults(sys);
+    bool faulted = report_faults("pic18sim", sys);
     uint64_t cycles = sys.now();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (trace)
@@ -203,7 +167,7 @@ int run(const RunnerOptions &o) {
     if (link.pty)
         fig.far_end =
             FarEndFigures{link.pty->slave_name(), o.usart_baud.value_or(0), link.line->stats(), link.pty->dropped()};
-    fig.stopped_by_signal = g_stop_requested != 0;
+    fig.stopped_by_signal = stop_requested();
     if (can_link) {
         if (can_link->file && !can_link->file->flush())
             throw SimError("error writing " + o.can_log);

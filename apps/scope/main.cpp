@@ -1,6 +1,7 @@
 // scope: run a board, record its pins and analog nets, tabulate the PWM
 // channels, write the recording as a VCD and a PNG.
 #include "io/vcd_stream.h"
+#include "pic18sim/run_control.h"
 #include "pic18sim/summary.h"
 #include "protocol.h"
 #include "scope/bench.h"
@@ -216,18 +217,6 @@ void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
                     format_seconds(o.from).c_str(), format_seconds(o.to).c_str());
 }
 
-// Every unit whose firmware faulted, one line each; true if any did.
-bool report_faults(Bench &b) {
-    bool any = false;
-    for (int u = 0; u < b.units(); ++u)
-        if (const pic18::FirmwareFault *f = b.rig().unit(u).mcu().fault()) {
-            std::fflush(stdout);
-            std::cerr << "scope: " << f->what() << std::endl;
-            any = true;
-        }
-    return any;
-}
-
 int run(const ScopeOptions &o) {
     auto vcd = open_output(o.vcd_path);
     std::optional<OutputFile> png;
@@ -257,7 +246,7 @@ int run(const ScopeOptions &o) {
     print_pwm_in_short(b, static_cast<double>(tcy_ps) * 1e-6);
     print_units_in_short(b);
     std::printf("wall time %.3f s, real-time factor %.2f\n", wall_s, o.seconds / wall_s);
-    return report_faults(b) ? 1 : 0;
+    return pic18::report_faults("scope", b.rig().system()) ? 1 : 0;
 }
 
 } // namespace
