@@ -5,37 +5,37 @@
 
 namespace pic18 {
 
-// The earliest armed event is kept as events change, so that the horizon,
-// updated at every window and request, costs no walk over the events: only
-// moving or cancelling the earliest one later needs the walk.
+// The armed events are kept sorted latest first, so that the earliest -
+// the horizon's, and the next to fire - is the last one.  Ties at a cycle
+// fire in arming order: the later armed sorts before (Event's order_).
 void Core::schedule(Event &e, uint64_t at) {
-    bool was_earliest = e.armed() && e.when_ == earliest_;
-    if (!e.armed())
-        armed_.push_back(&e);
+    if (e.armed())
+        unlink(e);
     e.when_ = at;
     e.order_ = next_order_++;
-    if (was_earliest && at > earliest_)
-        find_earliest();
-    else
-        earliest_ = std::min(earliest_, at);
+    auto later = [](const Event *a, const Event *b) {
+        return a->when_ > b->when_ || (a->when_ == b->when_ && a->order_ > b->order_);
+    };
+    armed_.insert(std::upper_bound(armed_.begin(), armed_.end(), &e, later), &e);
+    earliest_ = armed_.back()->when_;
     update_horizon();
 }
 
 void Core::cancel(Event &e) {
     if (!e.armed())
         return;
-    bool was_earliest = e.when_ == earliest_;
-    e.when_ = kNever;
-    armed_.erase(std::find(armed_.begin(), armed_.end(), &e));
-    if (was_earliest)
-        find_earliest();
+    unlink(e);
     update_horizon();
 }
 
-void Core::find_earliest() {
-    earliest_ = kNever;
-    for (const Event *e : armed_)
-        earliest_ = std::min(earliest_, e->when_);
+// Takes an armed event out of the queue and disarms it.
+void Core::unlink(Event &e) {
+    if (armed_.back() == &e)
+        armed_.pop_back();
+    else
+        armed_.erase(std::find(armed_.begin(), armed_.end(), &e));
+    e.when_ = kNever;
+    earliest_ = armed_.empty() ? kNever : armed_.back()->when_;
 }
 
 void Core::request_attention(uint64_t at) {
@@ -89,13 +89,7 @@ void Core::pass_due_point() {
 // re-arm its own or other events.
 void Core::fire_due() {
     while (earliest_ <= clock_->cycles) {
-        Event *first = nullptr;
-        for (Event *e : armed_)
-            if (e->when_ <= clock_->cycles &&
-                (!first || e->when_ < first->when_ || (e->when_ == first->when_ && e->order_ < first->order_)))
-                first = e;
-        if (!first)
-            return;
+        Event *first = armed_.back();
         uint64_t when = first->when_;
         cancel(*first);
         host_time::charged(host_time::Area::Peripherals, [first, when] { first->handler_(first->owner_, when); });

@@ -107,11 +107,11 @@ private:
     void pass_due_point();
     void fire_due();
     void update_horizon();
-    void find_earliest();
+    void unlink(Event &e);
 
     pic18_clock *clock_;
-    std::vector<Event *> armed_;
-    uint64_t earliest_ = kNever; // the earliest armed event's cycle
+    std::vector<Event *> armed_; // latest first: the earliest is at the back
+    uint64_t earliest_ = kNever; // armed_.back()'s cycle
     uint64_t next_order_ = 0;
     uint64_t attention_ = kNever;
     uint64_t deferred_ = 0; // the innermost sync's segment past its due point
