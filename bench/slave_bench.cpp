@@ -112,21 +112,18 @@ void work_per_period(const char *name, uint8_t control) {
 }
 
 // The A/D's work on the servo lines per simulated second: conversions,
-// settles over a function-of-time input, the wave's evaluations in them, and
-// the pieces the curvature bound vouched for, each 3 evaluations the
-// straightness check no longer makes (decisions A11).
+// settles over a function-of-time input, and the closed-form pieces followed
+// in them (decisions A12).
 void print_ad_work(const char *name, SlaveRig &rig, double seconds) {
-    uint64_t conversions = 0, settles = 0, evaluations = 0, by_bound = 0;
+    uint64_t conversions = 0, settles = 0, pieces = 0;
     for (int u = 0; u < rig.units(); ++u) {
         const Adc &a = rig.unit(u).mcu().adc();
         conversions += a.conversions();
         settles += a.continuous_settles();
-        evaluations += a.wave_evaluations();
-        by_bound += a.straight_by_bound();
+        pieces += a.closed_pieces();
     }
     auto per_s = [seconds](uint64_t n) { return static_cast<double>(n) / seconds; };
-    std::printf("%-22s %12.0f %12.0f %12.0f %12.0f %12.0f\n", name, per_s(conversions), per_s(settles),
-                per_s(evaluations), per_s(by_bound), per_s(evaluations + 3 * by_bound));
+    std::printf("%-22s %12.0f %12.0f %12.0f\n", name, per_s(conversions), per_s(settles), per_s(pieces));
 }
 
 // One unit through the speed phases (spin fast-forward on), then eight on
@@ -162,10 +159,8 @@ int main() {
     work_per_period("locomotion PID", LOCOMOTION_CONTROL);
     work_per_period("reaction", REACTION_CONTROL);
     work_per_period("Jacobian", BALANCE_CONTROL);
-    std::printf("\nA/D work per simulated second on the servo lines (spin-ff on; unbounded: evaluations\n"
-                "without the curvature bound, evaluations + 3 x by bound)\n");
-    std::printf("%-22s %12s %12s %12s %12s %12s\n", "run", "conversions", "settles", "evaluations", "by bound",
-                "unbounded");
+    std::printf("\nA/D work per simulated second on the servo lines (spin-ff on)\n");
+    std::printf("%-22s %12s %12s %12s\n", "run", "conversions", "settles", "pieces");
     ad_work();
     return 0;
 }

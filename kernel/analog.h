@@ -1,12 +1,12 @@
 // An analog net: the analog side of an AN pin, or the output of an external
 // analog part.  What drives it is a voltage behind a source resistance, from
 // a cycle on: piecewise constant (drive(cycle, volts, ohms)) or a function of
-// the cycle (drive(cycle, wave, ohms)), optionally with a bound on its
-// curvature that lets a listener skip checking where it is straight.  An
-// undriven net is open (infinite
-// resistance): a hold capacitor on it keeps its charge.  Listeners hear each
-// change with its cycle after it took effect; the drive in force before it is
-// still available as previous(), so a listener can integrate up to the change.
+// the cycle (drive(cycle, wave, ohms)), optionally with its closed form piece
+// by piece, which lets a listener integrate it exactly instead of sampling
+// it.  An undriven net is open (infinite resistance): a hold capacitor on it
+// keeps its charge.  Listeners hear each change with its cycle after it took
+// effect; the drive in force before it is still available as previous(), so
+// a listener can integrate up to the change.
 #pragma once
 
 #include <cstdint>
@@ -20,17 +20,21 @@ namespace pic18 {
 class AnalogNet {
 public:
     using Wave = std::function<double(uint64_t cycle)>;
-    // A bound on |v''| (V per cycle^2) of a smooth function through the wave's
-    // values at the whole cycles from..to, or infinity where there is none
-    // (a jump or a kink in between).
-    using Bend = std::function<double(uint64_t from, uint64_t to)>;
+    // The wave from a cycle until `until` (exclusive), in time between whole
+    // cycles too: v = a + b s + k e^(-s / lambda), s the cycles since `origin`
+    // (k = 0: a ramp).  At whole cycles it is the wave, to rounding.
+    struct Piece {
+        uint64_t origin, until;
+        double a, b, k, lambda;
+    };
+    using Pieces = std::function<Piece(uint64_t cycle)>;
     using Listener = std::function<void(uint64_t cycle)>;
     static constexpr double kOpen = std::numeric_limits<double>::infinity();
 
     struct Drive {
         double volts = 0;
         Wave wave;           // set: the voltage is wave(cycle) instead of volts
-        Bend bend;           // optional, with a wave
+        Pieces pieces;       // optional, with a wave
         double ohms = kOpen; // source resistance
         double at(uint64_t cycle) const { return wave ? wave(cycle) : volts; }
         bool open() const { return ohms == kOpen; }
@@ -41,8 +45,8 @@ public:
 
     void drive(uint64_t cycle, double volts, double ohms) { drive(cycle, Drive{volts, nullptr, nullptr, ohms}); }
     void drive(uint64_t cycle, Wave wave, double ohms) { drive(cycle, Drive{0, std::move(wave), nullptr, ohms}); }
-    void drive(uint64_t cycle, Wave wave, Bend bend, double ohms) {
-        drive(cycle, Drive{0, std::move(wave), std::move(bend), ohms});
+    void drive(uint64_t cycle, Wave wave, Pieces pieces, double ohms) {
+        drive(cycle, Drive{0, std::move(wave), std::move(pieces), ohms});
     }
     void drive(uint64_t cycle, Drive d);
     void release(uint64_t cycle) { drive(cycle, Drive{}); }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace pic18 {
 
@@ -110,7 +112,9 @@ void Adc::settle(uint64_t to, const AnalogNet::Drive &drive) {
         return;
     if (tracking() && !drive.open()) {
         double tau = kCHold * (kRic + kRss + drive.ohms) / (static_cast<double>(tcy_ps_) * 1e-12);
-        if (drive.wave)
+        if (drive.pieces)
+            settle_pieces(settled_at_, to, drive, tau);
+        else if (drive.wave)
             settle_continuous(settled_at_, to, drive, tau);
         else
             v_hold_ = drive.volts + (v_hold_ - drive.volts) * std::exp(-static_cast<double>(to - settled_at_) / tau);
@@ -130,16 +134,9 @@ double Adc::sample(const AnalogNet::Drive &drive, uint64_t cycle) {
 }
 
 // Whether the input lies within kRampTolerance of the chord from c to c + n
-// at the quarter points (the midpoint alone misses an S-bend).  A wave whose
-// |v''| is at most M lies within M n^2 / 8 of its chord: at half the
-// tolerance the check would pass (rounding is some 1e-15 V), so it is
-// skipped with the same answer (decisions A11).
+// at the quarter points (the midpoint alone misses an S-bend).
 bool Adc::straight(const AnalogNet::Drive &drive, uint64_t c, uint64_t n, double v_from, double v_end) {
     auto span = static_cast<double>(n);
-    if (drive.bend && drive.bend(c, c + n) * span * span / 8 <= kRampTolerance / 2) {
-        ++straight_by_bound_;
-        return true;
-    }
     for (uint64_t k = 1; k < 4; ++k) {
         uint64_t x = k * n / 4;
         double chord = v_from + (v_end - v_from) * static_cast<double>(x) / span;
@@ -147,6 +144,39 @@ bool Adc::straight(const AnalogNet::Drive &drive, uint64_t c, uint64_t n, double
             return false;
     }
     return true;
+}
+
+// CHOLD behind tau follows an input a + b s + k e^(-s/lambda) (s the cycles
+// past the piece's origin) exactly, from v0 at cycle c to `end`: the ramp's
+// response, as follow_ramp, plus k' lambda / (lambda - tau) (e^(-T/lambda) -
+// e^(-T/tau)) with k' the exponential's value at c, or k' T/tau e^(-T/tau)
+// where the two time constants meet (decisions A12).
+static double follow_piece(double v0, const AnalogNet::Piece &p, uint64_t c, uint64_t end, double tau) {
+    double s = static_cast<double>(c - p.origin), cycles = static_cast<double>(end - c);
+    double a = p.a + p.b * s;
+    double decay = std::exp(-cycles / tau);
+    double v = follow_ramp(v0, a, p.b, cycles, tau, decay);
+    if (p.k == 0)
+        return v;
+    double k = p.k * std::exp(-s / p.lambda);
+    double apart = p.lambda - tau;
+    if (std::abs(apart) > 1e-9 * p.lambda)
+        return v + k * p.lambda / apart * (std::exp(-cycles / p.lambda) - decay);
+    return v + k * cycles / tau * decay;
+}
+
+// An input given piece by piece in closed form is followed exactly.
+void Adc::settle_pieces(uint64_t from, uint64_t to, const AnalogNet::Drive &drive, double tau) {
+    ++continuous_settles_;
+    for (uint64_t c = from; c < to;) {
+        AnalogNet::Piece p = drive.pieces(c);
+        if (p.until <= c || p.origin > c)
+            throw std::logic_error("A/D: an input's piece at cycle " + std::to_string(c) + " does not hold there");
+        uint64_t end = std::min(to, p.until);
+        v_hold_ = follow_piece(v_hold_, p, c, end, tau);
+        ++closed_pieces_;
+        c = end;
+    }
 }
 
 // e^(-n/tau); that of a whole piece is kept for its tau (one per channel).

@@ -51,12 +51,12 @@ public:
     // Conversions started with TAD under the 1.6 us minimum; they still convert.
     uint64_t tad_too_short() const { return tad_too_short_; }
     uint64_t conversions() const { return conversions_; }
-    // The work of following function-of-time inputs (decisions A6, A11):
-    // settles over one, the wave's evaluations in them, and the pieces whose
-    // straightness the wave's curvature bound vouched for (3 evaluations each).
+    // The work of following function-of-time inputs (decisions A6, A12):
+    // settles over one, the wave's evaluations in them (sampled waves), and
+    // the closed-form pieces followed (waves given piece by piece).
     uint64_t continuous_settles() const { return continuous_settles_; }
     uint64_t wave_evaluations() const { return wave_evaluations_; }
-    uint64_t straight_by_bound() const { return straight_by_bound_; }
+    uint64_t closed_pieces() const { return closed_pieces_; }
     // The holding capacitor's voltage as of now.
     double hold_voltage();
     bool converting() const { return done_.armed(); }
@@ -81,6 +81,7 @@ private:
     bool tracking() const;
     void settle(uint64_t to, const AnalogNet::Drive &drive);
     void settle_continuous(uint64_t from, uint64_t to, const AnalogNet::Drive &drive, double tau_cycles);
+    void settle_pieces(uint64_t from, uint64_t to, const AnalogNet::Drive &drive, double tau_cycles);
     double sample(const AnalogNet::Drive &drive, uint64_t cycle);
     bool straight(const AnalogNet::Drive &drive, uint64_t c, uint64_t n, double v_from, double v_end);
     double decay(uint64_t n, uint64_t piece, double tau_cycles);
@@ -101,7 +102,7 @@ private:
     uint16_t result_ = 0; // the conversion in progress
     uint64_t tad_too_short_ = 0;
     uint64_t conversions_ = 0;
-    uint64_t continuous_settles_ = 0, wave_evaluations_ = 0, straight_by_bound_ = 0;
+    uint64_t continuous_settles_ = 0, wave_evaluations_ = 0, closed_pieces_ = 0;
     double piece_tau_ = 0, piece_decay_ = 0; // e^(-piece/tau) for the last tau
 };
 

@@ -19,7 +19,8 @@ constexpr double kKgcm = 9.80665e-2; // N m per kg cm
 
 Servo::Servo(const ServoSpec &spec, uint64_t tcy_ps, Pin &pwm, AnalogNet &out, double initial_deg)
     : spec_(spec), tcy_s_(static_cast<double>(tcy_ps) * 1e-12), w0_(60 * kDeg / spec.sec_per_60deg),
-      t_stall_(spec.stall_kgcm * kKgcm), tau_m_(spec.motor_tau_s), out_(out) {
+      t_stall_(spec.stall_kgcm * kKgcm), tau_m_(spec.motor_tau_s),
+      volts_per_rad_(spec.pot_volts_per_end / (kDeg * spec.travel_deg)), tau_m_cycles_(tau_m_ / tcy_s_), out_(out) {
     pwm.listen([this](uint64_t cycle, bool level) { on_edge(cycle, level); });
     seg_.x(0) = initial_deg * kDeg;
     begin(0, 0, 0, 0);
@@ -67,12 +68,13 @@ void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
                                " comes before the state's cycle " + std::to_string(seg_.start));
     Segment s{cycle, drive_end, state(seg_, cycle), {}, u, load};
     s.x_end = evolve(s.x, u, load, seconds(drive_end - cycle));
-    bound_bends(s);
+    s.kink = find_kink(s);
     seg_ = s;
     out_.drive(
         cycle,
         [this, s](uint64_t c) { return host_time::charged(host_time::Area::Plant, [&] { return volts(s, c); }); },
-        [s](uint64_t from, uint64_t to) { return bend(s, from, to); }, spec_.pot_ohms);
+        [this, s](uint64_t c) { return host_time::charged(host_time::Area::Plant, [&] { return piece(s, c); }); },
+        spec_.pot_ohms);
 }
 
 // The exact solution of w' = (w_ss - w) / tau_m with w_ss = w0 (u - Tload /
@@ -105,36 +107,67 @@ double Servo::volts(const Segment &s, uint64_t cycle) const {
     return pot + spec_.sense_volts_per_amp * current(s, cycle, x);
 }
 
-// The speed's excess e over its steady value decays as e^(-t/tau_m), so
-// |theta''| <= |e| / tau_m and |w''| <= |e| / tau_m^2 from the phase's start
-// on; the line is theta's pot scale plus, while driving, the sense scale
-// times Istall |u - w/w0| (decisions V10).
-double Servo::bend_bound(double excess, bool driving) const {
-    double pot_per_rad = spec_.pot_volts_per_end / (kDeg * spec_.travel_deg);
-    double per_s2 = pot_per_rad / tau_m_;
-    if (driving)
-        per_s2 += spec_.sense_volts_per_amp * spec_.stall_amps / (w0_ * tau_m_ * tau_m_);
-    return std::abs(excess) * per_s2 * tcy_s_ * tcy_s_;
+// u - w/w0 moves monotonically from its start g0 toward its steady value
+// g_ss as e^(-t/tau_m): g = g_ss + (g0 - g_ss) e^(-t/tau_m).  Where the two
+// have opposite signs |u - w/w0| has a kink, at e^(-t/tau_m) = g_ss / (g_ss -
+// g0); the pieces change sign at the next whole cycle (decisions V11).
+uint64_t Servo::find_kink(const Segment &s) const {
+    if (s.u == 0)
+        return s.start;
+    double g0 = s.u - s.x(1) / w0_, g_ss = s.load / t_stall_;
+    if (!(g0 * g_ss < 0))
+        return s.start;
+    double t = -tau_m_cycles_ * std::log(g_ss / (g_ss - g0));
+    return std::min(s.drive_end, s.start + static_cast<uint64_t>(std::ceil(t)));
 }
 
-// u - w/w0 moves monotonically from its start toward u - w_ss/w0: its
-// absolute value has a kink (no bound) only if the two have opposite signs.
-void Servo::bound_bends(Segment &s) const {
-    double w_driving = w0_ * (s.u - s.load / t_stall_);
-    double g_start = s.u - s.x(1) / w0_, g_steady = s.u - w_driving / w0_;
-    bool kink = s.u != 0 && g_start * g_steady < 0;
-    s.bend_driving = kink ? std::numeric_limits<double>::infinity() : bend_bound(s.x(1) - w_driving, s.u != 0);
-    s.bend_braking = bend_bound(s.x_end(1) - w0_ * -(s.load / t_stall_), false);
+// evolve()'s solution on the line from `origin` on: theta = theta0 + w_ss t +
+// e tau_m (1 - e^(-t/tau_m)) at the pot's scale, plus, driving, the sense
+// scale times Istall `sign` (u - w/w0), w = w_ss + e e^(-t/tau_m).
+AnalogNet::Piece Servo::phase_piece(uint64_t origin, const Eigen::Vector2d &x, double u, double load,
+                                    double sign) const {
+    double w_ss = w0_ * (u - load / t_stall_);
+    double excess = x(1) - w_ss;
+    AnalogNet::Piece p{origin,
+                       std::numeric_limits<uint64_t>::max(),
+                       spec_.pot_volts_centre + volts_per_rad_ * (x(0) + excess * tau_m_),
+                       volts_per_rad_ * w_ss * tcy_s_,
+                       -volts_per_rad_ * excess * tau_m_,
+                       tau_m_cycles_};
+    if (sign != 0) {
+        double volts_per_unit = sign * spec_.sense_volts_per_amp * spec_.stall_amps;
+        p.a += volts_per_unit * (u - w_ss / w0_);
+        p.k -= volts_per_unit * excess / w0_;
+    }
+    return p;
 }
 
-// The drive's end is a jump (the current stops) and the start a kink (the
-// state is held before it): a bound only within one phase.
-double Servo::bend(const Segment &s, uint64_t from, uint64_t to) {
-    if (from >= s.start && to < s.drive_end)
-        return s.bend_driving;
-    if (from >= s.drive_end)
-        return s.bend_braking;
-    return std::numeric_limits<double>::infinity();
+// The line's pieces: held before the start; driving, split at the current's
+// kink; braking from drive_end.  The current stops at drive_end, a jump the
+// line takes as the chord between its whole cycles drive_end - 1 and
+// drive_end, as the A/D took every wave before (decisions V11).
+AnalogNet::Piece Servo::piece(const Segment &s, uint64_t cycle) const {
+    if (cycle < s.start)
+        return {cycle, s.start, volts(s, s.start), 0, 0, tau_m_cycles_};
+    if (cycle >= s.drive_end)
+        return phase_piece(s.drive_end, s.x_end, 0, s.load, 0);
+    bool jump = s.u != 0;
+    if (jump && cycle + 1 == s.drive_end) {
+        double before = volts(s, cycle);
+        return {cycle, s.drive_end, before, volts(s, s.drive_end) - before, 0, tau_m_cycles_};
+    }
+    double sign = 0;
+    uint64_t until = jump ? s.drive_end - 1 : s.drive_end;
+    if (jump) {
+        double g0 = s.u - s.x(1) / w0_, g_ss = s.load / t_stall_;
+        double g = cycle < s.kink ? g0 : g_ss;
+        sign = g > 0 ? 1 : g < 0 ? -1 : (g0 + g_ss > 0 ? 1 : -1);
+        if (cycle < s.kink)
+            until = std::min(until, s.kink);
+    }
+    AnalogNet::Piece p = phase_piece(s.start, s.x, s.u, s.load, sign);
+    p.until = until;
+    return p;
 }
 
 double Servo::angle_deg(uint64_t cycle) const { return state(seg_, cycle)(0) / kDeg; }

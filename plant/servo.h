@@ -8,7 +8,8 @@
 // have a linear torque-speed curve: J w' = Tstall (u - w / w0) - Tload.
 // With u and Tload constant between events that is integrated exactly
 // (docs/decisions.md, Servo plant).  The output line is the pot voltage,
-// raised by the drive current while the motor is driven.
+// raised by the drive current while the motor is driven; it is put on its
+// net with its closed form, piece by piece, for the A/D to follow exactly.
 #pragma once
 
 #include "kernel/analog.h"
@@ -47,8 +48,9 @@ private:
         Eigen::Vector2d x{0, 0};     // shaft angle (rad), speed (rad/s) at start
         Eigen::Vector2d x_end{0, 0}; // at drive_end, where braking starts
         double u = 0, load = 0;
-        // Bounds on the line's |v''| while driving and braking, V per Tcy^2.
-        double bend_driving = 0, bend_braking = 0;
+        // The first cycle at which u - w/w0 has the sign of its steady value
+        // (the supply current's kink), drive_end if it has it from the start.
+        uint64_t kink = 0;
     };
 
     void on_edge(uint64_t cycle, bool level);
@@ -58,14 +60,15 @@ private:
     Eigen::Vector2d state(const Segment &s, uint64_t cycle) const;
     double current(const Segment &s, uint64_t cycle, const Eigen::Vector2d &x) const;
     double volts(const Segment &s, uint64_t cycle) const;
-    double bend_bound(double excess, bool driving) const;
-    void bound_bends(Segment &s) const;
-    static double bend(const Segment &s, uint64_t from, uint64_t to);
+    uint64_t find_kink(const Segment &s) const;
+    AnalogNet::Piece piece(const Segment &s, uint64_t cycle) const;
+    AnalogNet::Piece phase_piece(uint64_t origin, const Eigen::Vector2d &x, double u, double load, double sign) const;
     double seconds(uint64_t cycles) const { return static_cast<double>(cycles) * tcy_s_; }
 
     ServoSpec spec_;
     double tcy_s_;
     double w0_, t_stall_, tau_m_;
+    double volts_per_rad_, tau_m_cycles_;
     AnalogNet &out_;
     Segment seg_;
     uint64_t rise_ = 0;

@@ -60,8 +60,10 @@ phua_cli_test(can_slcan_not_symlink error ${phua} 1 "exists and is not a symlink
 
 # The robot's outputs (phua-sim's JSON, VCD and candump log with babbling
 # nodes; scope --board robot's table and VCD) against digests recorded from
-# the build before the CAN bus took robot frames at once (decisions C21).  A
-# change meant to alter them records new ones: golden_check.py record PHUA SCOPE FILE.
+# the build before the CAN bus took robot frames at once (decisions C21), and
+# one slave board's 6 s table and VCD (they follow the A/D's codes) recorded
+# from the build before the A/D followed the servo lines in closed form (A12).
+# A change meant to alter them records new ones: golden_check.py record PHUA SCOPE FILE.
 add_test(NAME phua_outputs_unchanged
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.py check ${phua} $<TARGET_FILE:scope>
                  ${CMAKE_CURRENT_SOURCE_DIR}/golden.sha256)

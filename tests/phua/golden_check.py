@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The robot's outputs compared with digests recorded before a change that
 must not alter them (golden.sha256): phua-sim's JSON summary, VCD and
-candump log with traffic (babbling nodes, arbitration with the units), and
-scope --board robot's table and VCD (the stand-in polling every 20 ms).
+candump log with traffic (babbling nodes, arbitration with the units),
+scope --board robot's table and VCD (the stand-in polling every 20 ms), and
+one slave board's over 6 s (scope --board slave: calibration, then a move
+under the stand-in's actuation, whose table and VCD follow the A/D's codes).
 Wall-clock figures, the pty's path, the build's folder in firmware paths
 and the cycles spin fast-forward skipped (a cost of the host, which moves
 with the lock-step windows; the results are those of a run without it) are
@@ -60,9 +62,15 @@ def scope_outputs(scope, tmp, threads):
     return {"scope.txt": table, "scope.vcd": open(vcd, "rb").read()}
 
 
+def slave_outputs(scope, tmp):
+    vcd = os.path.join(tmp, "slave.vcd")
+    table = normal_table(run([scope, "--board", "slave", "--seconds", "6", "--vcd", vcd]))
+    return {"slave.txt": table, "slave.vcd": open(vcd, "rb").read()}
+
+
 def digests(sim, scope, threads):
     with tempfile.TemporaryDirectory() as tmp:
-        out = phua_outputs(sim, tmp, threads) | scope_outputs(scope, tmp, threads)
+        out = phua_outputs(sim, tmp, threads) | scope_outputs(scope, tmp, threads) | slave_outputs(scope, tmp)
     if out["phua.log"].count(b"\n") < 500 or out["scope.vcd"].count(b"\n#") < 50:
         print("FAIL: too little traffic to compare")
         sys.exit(1)

@@ -11,7 +11,7 @@ pic18_plant_test(test_leg test_leg.cpp)
 pic18_plant_test(test_servo_adc test_servo_adc.cpp)
 target_include_directories(test_servo_adc PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 pic18_plant_test(test_body test_body.cpp)
-# The A/D on a servo line against its old integration, to the bit (decisions A11).
+# The A/D on a servo line in closed form against its old integration (decisions A12).
 add_executable(test_adc_reference test_adc_reference.cpp)
 target_link_libraries(test_adc_reference PRIVATE pic18plant GTest::gtest_main)
 target_compile_definitions(test_adc_reference PRIVATE PIC18_PLANT_DIR="${PROJECT_SOURCE_DIR}/plant")

@@ -1,11 +1,12 @@
-// The A/D following a servo line, against the algorithm it had before the
-// servo's curvature bound (docs/decisions.md A11): the old piecewise-linear
-// integration of decisions A6, kept here verbatim as the reference, replayed
-// over the same drives and conversion instants, gives the same hold voltage
-// to the bit at every conversion, hence the same code.  The moves cover
-// whole-frame drives, short corrections whose drive ends fall inside the
-// settling windows, braking, a load that makes the servo creep and one that
-// helps it (the current term's kink).
+// The A/D following a servo line in closed form (docs/decisions.md A12),
+// against the algorithm it had before: the piecewise-linear integration of
+// decisions A6, kept here verbatim as the reference, replayed over the same
+// drives and conversion instants.  A6 keeps every piece within 1 uV of the
+// line, so the two hold voltages agree within that at every conversion, and
+// the codes agree wherever the reference is not within it of a code's edge.
+// The moves cover whole-frame drives, short corrections whose drive ends
+// fall inside the settling windows, braking, a load that makes the servo
+// creep and one that helps it (the current term's kink).
 #include "plant/servo.h"
 #include "test_support.h"
 
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 using namespace pic18;
@@ -26,7 +28,7 @@ constexpr uint64_t kAdonAt = 10;
 constexpr uint64_t kGoEvery = 1'111; // Tcy, not a divisor of the frame
 constexpr uint8_t kAdon = 0x01, kGo = 0x04, kFosc64 = 0x80;
 
-// The reference: decisions A6 as implemented before A11.
+// The reference: decisions A6 as implemented before A11 and A12.
 double follow_ramp(double v0, double a, double b, double cycles, double tau) {
     return a + b * (cycles - tau) + (v0 - a + b * tau) * std::exp(-cycles / tau);
 }
@@ -124,7 +126,7 @@ struct Bench {
 
 } // namespace
 
-TEST(AdcReference, ServoLineConversionsMatchTheOldIntegrationToTheBit) {
+TEST(AdcReference, ServoLineConversionsMatchTheOldIntegration) {
     Bench b;
     b.pulses(0, 4, 1833.3); // +60 deg: whole-frame drives, then corrections
     b.pulses(4, 8, 1833.3);
@@ -138,7 +140,8 @@ TEST(AdcReference, ServoLineConversionsMatchTheOldIntegrationToTheBit) {
 
     Reference ref;
     AnalogNet::Drive drive;
-    uint64_t conversions = 0;
+    uint64_t conversions = 0, near_edge = 0;
+    double worst = 0;
     for (const Entry &e : b.log) {
         if (!e.go) {
             ref.settle(e.cycle, drive, b.m.tcy_ps());
@@ -146,16 +149,24 @@ TEST(AdcReference, ServoLineConversionsMatchTheOldIntegrationToTheBit) {
             continue;
         }
         ref.settle(e.cycle, drive, b.m.tcy_ps());
-        ASSERT_EQ(e.hold, ref.v) << "GO at " << e.cycle;
-        ASSERT_EQ(e.code, static_cast<uint16_t>(std::floor(ref.v / 5 * 1024))) << "GO at " << e.cycle;
+        worst = std::max(worst, std::abs(e.hold - ref.v));
+        ASSERT_NEAR(e.hold, ref.v, Adc::kRampTolerance) << "GO at " << e.cycle;
+        double lsb = ref.v / 5 * 1024, edge = std::round(lsb);
+        if (std::abs(lsb - edge) * 5 / 1024 <= Adc::kRampTolerance)
+            ++near_edge;
+        else
+            ASSERT_EQ(e.code, static_cast<uint16_t>(std::floor(lsb))) << "GO at " << e.cycle;
         ref.settled = e.cycle + b.m.adc().conversion_cycles(); // CHOLD disconnected meanwhile
         ++conversions;
     }
     // 16 frames of 200 000 Tcy, a GO every 1 111 from 500, the last one done
     // (193 Tcy) before 3 200 000: GO 500 + 2879 x 1111: 2 880 conversions.
     EXPECT_EQ(conversions, 2880u);
-    // Both ways were taken: pieces vouched for by the bound, and pieces
-    // halved around the drives' ends.
-    EXPECT_GT(b.m.adc().straight_by_bound(), 0u);
+    // The reference halved its pieces around the drives' ends, where the
+    // line bends most; the closed form took one piece or a few per settle.
     EXPECT_GT(ref.halvings, 0u);
+    EXPECT_GT(b.m.adc().closed_pieces(), 0u);
+    EXPECT_EQ(b.m.adc().wave_evaluations(), 0u);
+    std::printf("worst hold difference %.3g V, %llu of %llu conversions within 1 uV of a code's edge\n", worst,
+                static_cast<unsigned long long>(near_edge), static_cast<unsigned long long>(conversions));
 }

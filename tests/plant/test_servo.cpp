@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -229,4 +231,60 @@ TEST(ServoPresets, NumbersOfEitherKindAndDefaults) {
     EXPECT_EQ(p.at("A").stall_kgcm, 4.5);
     EXPECT_EQ(p.at("A").centre_us, ServoSpec{}.centre_us);
     EXPECT_EQ(p.at("B").stall_kgcm, ServoSpec{}.stall_kgcm);
+}
+
+namespace {
+
+double at(const AnalogNet::Piece &p, uint64_t c) {
+    double s = static_cast<double>(c - p.origin);
+    return p.a + p.b * s + p.k * std::exp(-s / p.lambda);
+}
+
+// Every drive the line gets, from its cycle on.
+struct Drives {
+    std::vector<std::pair<uint64_t, AnalogNet::Drive>> log;
+    explicit Drives(AnalogNet &line) {
+        log.emplace_back(0, line.current());
+        line.listen([this, &line](uint64_t c) { log.emplace_back(c, line.current()); });
+    }
+};
+
+} // namespace
+
+// The line's closed form (decisions V11) is its wave at every whole cycle,
+// each piece holding where it is asked for: through whole-frame drives and
+// corrections, their chords at the drive's end, braking, and a load helping
+// the motor past w0, whose current term changes sign within the drive (the
+// kink: g = u - w/w0 goes from 1.5 at w = -w0/2 toward -0.5 as e^(-t/tau_m),
+// crossing 0 at tau_m ln 4 = 14 ms into the first whole-frame drive up).
+// A drive shorter than its frame has three pieces (driving, the chord,
+// braking); the kink's has two driving pieces from the segment's start.
+TEST(Servo, LinePiecesAreTheWaveAtWholeCycles) {
+    Rig r;
+    Drives d(r.line);
+    r.pulses(0, 6, width_for(60));
+    r.servo.set_load(6 * kFrame, -r.servo.stall_newton_metres() / 2);
+    r.pulses(6, 12, width_for(-60));
+    r.pulses(12, 30, width_for(60)); // the load helps: w passes w0, u - w/w0 < 0
+    uint64_t most_pieces = 0, most_driving = 0;
+    for (std::size_t i = 0; i + 1 < d.log.size(); ++i) {
+        const auto &[from, drive] = d.log[i];
+        uint64_t to = std::min<uint64_t>(d.log[i + 1].first, from + kFrame);
+        uint64_t pieces = 0, driving = 0, until = from;
+        for (uint64_t c = from; c < to; ++c) {
+            AnalogNet::Piece p = drive.pieces(c);
+            ASSERT_LE(p.origin, c);
+            ASSERT_GT(p.until, c);
+            ASSERT_NEAR(at(p, c), drive.wave(c), 1e-12) << "drive " << i << " cycle " << c;
+            if (c >= until) {
+                ++pieces;
+                driving += p.origin == from && p.until != std::numeric_limits<uint64_t>::max();
+                until = p.until;
+            }
+        }
+        most_pieces = std::max(most_pieces, pieces);
+        most_driving = std::max(most_driving, driving);
+    }
+    EXPECT_EQ(most_pieces, 3u);
+    EXPECT_EQ(most_driving, 2u);
 }

@@ -260,3 +260,35 @@ TEST(Adc, CurvedInputIsFollowedLikeAFineIntegration) {
         v += (wave(c + dt / 2) - v) * dt / tau;
     EXPECT_NEAR(m.adc().hold_voltage(), v, 5e-4);
 }
+
+// An input given in closed form, piece by piece (decisions A12): a ramp plus
+// an exponential of lambda = 40 Tcy until cycle 300, then one whose lambda
+// is the capacitor's own tau, 12 Tcy (RS = 2 kOhm as above: the formula's
+// limit case).  It is followed exactly: the hold voltage, read at cycles in
+// both pieces and at their border, against a fine exponential-midpoint
+// integration of the RC (error some 1e-9 V at 0.01 Tcy steps), to 1e-7 V,
+// and without sampling the wave.
+TEST(Adc, PiecesAreFollowedExactly) {
+    Mcu m(bare_config());
+    const AnalogNet::Piece first{0, 300, 1.0, 2e-3, 1.5, 40}, second{300, kNever, 3.0, -1e-3, -0.8, 12};
+    auto value = [=](double c) {
+        const AnalogNet::Piece &p = c < 300 ? first : second;
+        double s = c - static_cast<double>(p.origin);
+        return p.a + p.b * s + p.k * std::exp(-s / p.lambda);
+    };
+    m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
+    m.an(0).drive(
+        0, [=](uint64_t c) { return value(static_cast<double>(c)); },
+        [=](uint64_t c) { return c < 300 ? first : second; }, 2000);
+    write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
+    const double tau = 12.0, dt = 1e-2;
+    double v = 0, c = 10;
+    for (uint64_t read : {40, 299, 300, 301, 312, 330, 400}) {
+        for (; c < static_cast<double>(read) - dt / 2; c += dt)
+            v += (value(c + dt / 2) - v) * (1 - std::exp(-dt / tau));
+        m.run_until(read);
+        EXPECT_NEAR(m.adc().hold_voltage(), v, 1e-7) << "at " << read;
+    }
+    EXPECT_EQ(m.adc().wave_evaluations(), 0u);
+    EXPECT_EQ(m.adc().closed_pieces(), 7u);
+}
