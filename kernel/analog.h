@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,6 @@ namespace pic18 {
 
 class AnalogNet {
 public:
-    using Wave = std::function<double(uint64_t cycle)>;
     // The wave from a cycle until `until` (exclusive), in time between whole
     // cycles too: v = a + b s + k e^(-s / lambda), s the cycles since `origin`
     // (k = 0: a ramp).  At whole cycles it is the wave, to rounding.
@@ -27,27 +27,40 @@ public:
         uint64_t origin, until;
         double a, b, k, lambda;
     };
-    using Pieces = std::function<Piece(uint64_t cycle)>;
+    // A voltage that is a function of the cycle, optionally with its closed
+    // form piece by piece.  Immutable, so that the drives carrying it (a
+    // net's current and previous one, a multiplexer's output) share it.
+    class Wave {
+    public:
+        virtual ~Wave() = default;
+        virtual double at(uint64_t cycle) const = 0;
+        virtual bool has_pieces() const { return false; }
+        // The piece holding at `cycle`; only where has_pieces().
+        virtual Piece piece(uint64_t cycle) const;
+    };
+    using WaveFn = std::function<double(uint64_t cycle)>;
+    using PieceFn = std::function<Piece(uint64_t cycle)>;
     using Listener = std::function<void(uint64_t cycle)>;
     static constexpr double kOpen = std::numeric_limits<double>::infinity();
 
     struct Drive {
         double volts = 0;
-        Wave wave;           // set: the voltage is wave(cycle) instead of volts
-        Pieces pieces;       // optional, with a wave
-        double ohms = kOpen; // source resistance
-        double at(uint64_t cycle) const { return wave ? wave(cycle) : volts; }
+        std::shared_ptr<const Wave> wave; // set: the voltage is wave->at(cycle) instead of volts
+        double ohms = kOpen;              // source resistance
+        double at(uint64_t cycle) const { return wave ? wave->at(cycle) : volts; }
+        bool has_pieces() const { return wave && wave->has_pieces(); }
         bool open() const { return ohms == kOpen; }
     };
 
     explicit AnalogNet(std::string name) : name_(std::move(name)) {}
     const std::string &name() const { return name_; }
 
-    void drive(uint64_t cycle, double volts, double ohms) { drive(cycle, Drive{volts, nullptr, nullptr, ohms}); }
-    void drive(uint64_t cycle, Wave wave, double ohms) { drive(cycle, Drive{0, std::move(wave), nullptr, ohms}); }
-    void drive(uint64_t cycle, Wave wave, Pieces pieces, double ohms) {
-        drive(cycle, Drive{0, std::move(wave), std::move(pieces), ohms});
+    void drive(uint64_t cycle, double volts, double ohms) { drive(cycle, Drive{volts, nullptr, ohms}); }
+    void drive(uint64_t cycle, std::shared_ptr<const Wave> wave, double ohms) {
+        drive(cycle, Drive{0, std::move(wave), ohms});
     }
+    // A wave from functions, `pieces` optional.
+    void drive(uint64_t cycle, WaveFn wave, double ohms, PieceFn pieces = nullptr);
     void drive(uint64_t cycle, Drive d);
     void release(uint64_t cycle) { drive(cycle, Drive{}); }
 

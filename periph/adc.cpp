@@ -112,7 +112,7 @@ void Adc::settle(uint64_t to, const AnalogNet::Drive &drive) {
         return;
     if (tracking() && !drive.open()) {
         double tau = kCHold * (kRic + kRss + drive.ohms) / (static_cast<double>(tcy_ps_) * 1e-12);
-        if (drive.pieces)
+        if (drive.has_pieces())
             settle_pieces(settled_at_, to, drive, tau);
         else if (drive.wave)
             settle_continuous(settled_at_, to, drive, tau);
@@ -130,7 +130,7 @@ static double follow_ramp(double v0, double a, double b, double cycles, double t
 
 double Adc::sample(const AnalogNet::Drive &drive, uint64_t cycle) {
     ++wave_evaluations_;
-    return drive.wave(cycle);
+    return drive.wave->at(cycle);
 }
 
 // Whether the input lies within kRampTolerance of the chord from c to c + n
@@ -169,7 +169,7 @@ static double follow_piece(double v0, const AnalogNet::Piece &p, uint64_t c, uin
 void Adc::settle_pieces(uint64_t from, uint64_t to, const AnalogNet::Drive &drive, double tau) {
     ++continuous_settles_;
     for (uint64_t c = from; c < to;) {
-        AnalogNet::Piece p = drive.pieces(c);
+        AnalogNet::Piece p = drive.wave->piece(c);
         if (p.until <= c || p.origin > c)
             throw std::logic_error("A/D: an input's piece at cycle " + std::to_string(c) + " does not hold there");
         uint64_t end = std::min(to, p.until);

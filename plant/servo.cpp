@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -60,8 +61,8 @@ void Servo::set_load(uint64_t cycle, double newton_metres) {
     begin(cycle, seg_.u, std::max(cycle, seg_.drive_end), newton_metres);
 }
 
-// A new segment from the state at `cycle`; the line's wave captures it by
-// value, so the drive in force before stays exact for the ADC's history.
+// A new segment from the state at `cycle`; the line's wave holds a copy, so
+// the drive in force before stays exact for the ADC's history.
 void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
     if (cycle < seg_.start)
         throw std::logic_error("servo: an edge or load at cycle " + std::to_string(cycle) +
@@ -70,11 +71,7 @@ void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
     s.x_end = evolve(s.x, u, load, seconds(drive_end - cycle));
     s.kink = find_kink(s);
     seg_ = s;
-    out_.drive(
-        cycle,
-        [this, s](uint64_t c) { return host_time::charged(host_time::Area::Plant, [&] { return volts(s, c); }); },
-        [this, s](uint64_t c) { return host_time::charged(host_time::Area::Plant, [&] { return piece(s, c); }); },
-        spec_.pot_ohms);
+    out_.drive(cycle, std::make_shared<const Line>(*this, s), spec_.pot_ohms);
 }
 
 // The exact solution of w' = (w_ss - w) / tau_m with w_ss = w0 (u - Tload /
@@ -168,6 +165,14 @@ AnalogNet::Piece Servo::piece(const Segment &s, uint64_t cycle) const {
     AnalogNet::Piece p = phase_piece(s.start, s.x, s.u, s.load, sign);
     p.until = until;
     return p;
+}
+
+double Servo::Line::at(uint64_t cycle) const {
+    return host_time::charged(host_time::Area::Plant, [&] { return servo_.volts(s_, cycle); });
+}
+
+AnalogNet::Piece Servo::Line::piece(uint64_t cycle) const {
+    return host_time::charged(host_time::Area::Plant, [&] { return servo_.piece(s_, cycle); });
 }
 
 double Servo::angle_deg(uint64_t cycle) const { return state(seg_, cycle)(0) / kDeg; }

@@ -49,8 +49,21 @@ private:
         Eigen::Vector2d x_end{0, 0}; // at drive_end, where braking starts
         double u = 0, load = 0;
         // The first cycle at which u - w/w0 has the sign of its steady value
-        // (the supply current's kink), drive_end if it has it from the start.
+        // (the supply current's kink): start if it has it from the start.
         uint64_t kink = 0;
+    };
+
+    // A segment's line on the net, kept by the drives that carry it.
+    class Line : public AnalogNet::Wave {
+    public:
+        Line(const Servo &servo, const Segment &s) : servo_(servo), s_(s) {}
+        double at(uint64_t cycle) const override;
+        bool has_pieces() const override { return true; }
+        AnalogNet::Piece piece(uint64_t cycle) const override;
+
+    private:
+        const Servo &servo_;
+        Segment s_;
     };
 
     void on_edge(uint64_t cycle, bool level);

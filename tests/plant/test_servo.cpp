@@ -272,10 +272,10 @@ TEST(Servo, LinePiecesAreTheWaveAtWholeCycles) {
         uint64_t to = std::min<uint64_t>(d.log[i + 1].first, from + kFrame);
         uint64_t pieces = 0, driving = 0, until = from;
         for (uint64_t c = from; c < to; ++c) {
-            AnalogNet::Piece p = drive.pieces(c);
+            AnalogNet::Piece p = drive.wave->piece(c);
             ASSERT_LE(p.origin, c);
             ASSERT_GT(p.until, c);
-            ASSERT_NEAR(at(p, c), drive.wave(c), 1e-12) << "drive " << i << " cycle " << c;
+            ASSERT_NEAR(at(p, c), drive.at(c), 1e-12) << "drive " << i << " cycle " << c;
             if (c >= until) {
                 ++pieces;
                 driving += p.origin == from && p.until != std::numeric_limits<uint64_t>::max();

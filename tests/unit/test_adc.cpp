@@ -278,8 +278,8 @@ TEST(Adc, PiecesAreFollowedExactly) {
     };
     m.bus().write(sfr::ADCON1, kAdcs2 | kRightJustified);
     m.an(0).drive(
-        0, [=](uint64_t c) { return value(static_cast<double>(c)); },
-        [=](uint64_t c) { return c < 300 ? first : second; }, 2000);
+        0, [=](uint64_t c) { return value(static_cast<double>(c)); }, 2000,
+        [=](uint64_t c) { return c < 300 ? first : second; });
     write_at(m, 10, sfr::ADCON0, kFosc64 | kAdon);
     const double tau = 12.0, dt = 1e-2;
     double v = 0, c = 10;
