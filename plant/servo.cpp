@@ -69,7 +69,7 @@ void Servo::begin(uint64_t cycle, double u, uint64_t drive_end, double load) {
                                " comes before the state's cycle " + std::to_string(seg_.start));
     Segment s{cycle, drive_end, state(seg_, cycle), {}, u, load};
     s.x_end = evolve(s.x, u, load, seconds(drive_end - cycle));
-    s.kink = find_kink(s);
+    split_current(s);
     seg_ = s;
     out_.drive(cycle, std::make_shared<const Line>(*this, s), spec_.pot_ohms);
 }
@@ -107,15 +107,19 @@ double Servo::volts(const Segment &s, uint64_t cycle) const {
 // u - w/w0 moves monotonically from its start g0 toward its steady value
 // g_ss as e^(-t/tau_m): g = g_ss + (g0 - g_ss) e^(-t/tau_m).  Where the two
 // have opposite signs |u - w/w0| has a kink, at e^(-t/tau_m) = g_ss / (g_ss -
-// g0); the pieces change sign at the next whole cycle (decisions V11).
-uint64_t Servo::find_kink(const Segment &s) const {
+// g0); the pieces change sign at the next whole cycle (decisions V11).  The
+// signs of the supply current before and from the kink; 0 while coasting.
+void Servo::split_current(Segment &s) const {
+    s.kink = s.start;
     if (s.u == 0)
-        return s.start;
+        return;
     double g0 = s.u - s.x(1) / w0_, g_ss = s.load / t_stall_;
-    if (!(g0 * g_ss < 0))
-        return s.start;
-    double t = -tau_m_cycles_ * std::log(g_ss / (g_ss - g0));
-    return std::min(s.drive_end, s.start + static_cast<uint64_t>(std::ceil(t)));
+    auto sign = [tie = g0 + g_ss > 0 ? 1.0 : -1.0](double g) { return g > 0 ? 1.0 : g < 0 ? -1.0 : tie; };
+    s.sign_to_kink = sign(g0), s.sign_from_kink = sign(g_ss);
+    if (g0 * g_ss < 0) {
+        double t = -tau_m_cycles_ * std::log(g_ss / (g_ss - g0));
+        s.kink = std::min(s.drive_end, s.start + static_cast<uint64_t>(std::ceil(t)));
+    }
 }
 
 // evolve()'s solution on the line from `origin` on: theta = theta0 + w_ss t +
@@ -153,17 +157,11 @@ AnalogNet::Piece Servo::piece(const Segment &s, uint64_t cycle) const {
         double before = volts(s, cycle);
         return {cycle, s.drive_end, before, volts(s, s.drive_end) - before, 0, tau_m_cycles_};
     }
-    double sign = 0;
-    uint64_t until = jump ? s.drive_end - 1 : s.drive_end;
-    if (jump) {
-        double g0 = s.u - s.x(1) / w0_, g_ss = s.load / t_stall_;
-        double g = cycle < s.kink ? g0 : g_ss;
-        sign = g > 0 ? 1 : g < 0 ? -1 : (g0 + g_ss > 0 ? 1 : -1);
-        if (cycle < s.kink)
-            until = std::min(until, s.kink);
-    }
-    AnalogNet::Piece p = phase_piece(s.start, s.x, s.u, s.load, sign);
-    p.until = until;
+    bool to_kink = cycle < s.kink;
+    AnalogNet::Piece p = phase_piece(s.start, s.x, s.u, s.load, to_kink ? s.sign_to_kink : s.sign_from_kink);
+    p.until = jump ? s.drive_end - 1 : s.drive_end;
+    if (to_kink)
+        p.until = std::min(p.until, s.kink);
     return p;
 }
 

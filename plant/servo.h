@@ -51,6 +51,7 @@ private:
         // The first cycle at which u - w/w0 has the sign of its steady value
         // (the supply current's kink): start if it has it from the start.
         uint64_t kink = 0;
+        double sign_to_kink = 0, sign_from_kink = 0; // the supply current's, 0 without drive
     };
 
     // A segment's line on the net, kept by the drives that carry it.
@@ -73,7 +74,7 @@ private:
     Eigen::Vector2d state(const Segment &s, uint64_t cycle) const;
     double current(const Segment &s, uint64_t cycle, const Eigen::Vector2d &x) const;
     double volts(const Segment &s, uint64_t cycle) const;
-    uint64_t find_kink(const Segment &s) const;
+    void split_current(Segment &s) const;
     AnalogNet::Piece piece(const Segment &s, uint64_t cycle) const;
     AnalogNet::Piece phase_piece(uint64_t origin, const Eigen::Vector2d &x, double u, double load, double sign) const;
     double seconds(uint64_t cycles) const { return static_cast<double>(cycles) * tcy_s_; }
