@@ -450,21 +450,41 @@ def scope_figures(text):
     return units, frames, packets0
 
 
-def check_scope(build):
-    """The robot board for 3 s: a message per unit and bus at each 20 ms
-    period's end, 3 s / 20 ms = 150, the last at the end."""
+def scope_channels():
+    return [f"PHUA_SCU{u}_STATE" for u in range(8)] + ["PHUA_BUS_STATE"]
+
+
+def scope_run(build):
+    """The scope's output and the log lcm-logger kept of it.  A receive
+    buffer of 4 MiB (as far as net.core.rmem_max allows) and one host thread:
+    the logger needs a core of this 2-core machine and room to keep up."""
     with tempfile.TemporaryDirectory() as d:
         log = os.path.join(d, "run.lcmlog")
-        # A receive buffer of 4 MiB (as far as net.core.rmem_max allows) and
-        # one host thread: the run is a burst of 1 350 datagrams in a few
-        # tenths of a second, and the logger needs a core of this 2-core
-        # machine and room to keep up (UDP drops what it cannot take; the
-        # simulation never waits for it).
         logger = Background(["lcm-logger", "-q", f"--lcm-url={URL}&recv_buf_size=4194304", log])
         out = run_ok([f"{build}/bin/scope", "--board", "robot", "--seconds", "3", "--threads", "1", "--lcm",
                       URL]).stdout
         logger.stop()
-        by = read_log(log)
+        return out, read_log(log)
+
+
+def check_scope(build):
+    """The robot board for 3 s: a message per unit and bus at each 20 ms
+    period's end, 3 s / 20 ms = 150, the last at the end.  The run is a burst
+    of 1 350 datagrams in a few tenths of a second; UDP drops what the logger
+    cannot take when the host deschedules it, and the simulation never waits.
+    A log that lacks some of the expected messages, and holds nothing else,
+    is that loss: the run, deterministic, is made again (at most 3 times)."""
+    stamps = {PERIOD * k for k in range(1, 151)}
+    for attempt in range(1, 4):
+        out, by = scope_run(build)
+        got = {c: {m.cycle for m in by.get(c, [])} for c in scope_channels()}
+        counts = [len(by.get(c, [])) for c in scope_channels()]
+        lost = any(n < 150 for n in counts) and all(g <= stamps for g in got.values()) and max(counts) <= 150
+        if not lost:
+            break
+        print(f"attempt {attempt}: {1350 - sum(counts)} of 1350 datagrams lost by UDP; again")
+    else:
+        fail("UDP lost datagrams in 3 runs of the scope")
     units, frames, packets0 = scope_figures(out)
     for u, want in units.items():
         msgs = by.get(f"PHUA_SCU{u}_STATE", [])
