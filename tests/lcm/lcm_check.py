@@ -129,6 +129,22 @@ def read_log(path):
     return by_channel
 
 
+def udp_retries(run, expected, tries=3):
+    """run() -> (result, counts): counts, the messages per channel that each
+    receiver (the log, a subscriber) got.  UDP drops the datagrams a receiver
+    cannot take while the host deschedules it, and the simulation never
+    waits.  Receivers that hold no more than `expected` on every channel and
+    fewer on some lost datagrams: the run, deterministic, is made again, at
+    most `tries` times.  Any other shortfall goes to the checks at once."""
+    for attempt in range(1, tries + 1):
+        result, counts = run()
+        missing = sum(max(0, want - c.get(ch, 0)) for c in counts for ch, want in expected.items())
+        over = any(c.get(ch, 0) > want for c in counts for ch, want in expected.items())
+        if missing == 0 or over or attempt == tries:
+            return result
+        print(f"attempt {attempt}: {missing} datagrams lost by UDP; again")
+
+
 def check_stamps(msgs, cycles):
     for m in msgs:
         if not 0 < m.cycle <= cycles or abs(m.sim_time_s - m.cycle * TCY_S) > 1e-12:
@@ -200,16 +216,23 @@ BABBLE = ["--can-fault", "babble:node=1:id=0x123:from=100ms:to=101ms"]
 
 def check_log(build):
     sim, listen = f"{build}/bin/phua-sim", f"{build}/tests/lcm/lcm_listen"
-    with tempfile.TemporaryDirectory() as d:
-        log = os.path.join(d, "run.lcmlog")
-        logger = Background(["lcm-logger", "-q", f"--lcm-url={URL}", log])
-        listener = Background([listen, URL], ready_line="ready")
-        # Paced: 508 datagrams in a burst can overrun a loaded machine's
-        # socket buffers (UDP drops them; the simulation must not wait).
-        j = json.loads(run_ok([sim, "--pace", "1", "--seconds", "1", "--json", "--lcm", URL, *BABBLE]).stdout)
-        heard = json.loads(listener.stop())
-        logger.stop()
-        by = read_log(log)
+
+    def run():
+        with tempfile.TemporaryDirectory() as d:
+            log = os.path.join(d, "run.lcmlog")
+            logger = Background(["lcm-logger", "-q", f"--lcm-url={URL}", log])
+            listener = Background([listen, URL], ready_line="ready")
+            # Paced: 508 datagrams in a burst can overrun a loaded machine's
+            # socket buffers.
+            j = json.loads(run_ok([sim, "--pace", "1", "--seconds", "1", "--json", "--lcm", URL, *BABBLE]).stdout)
+            heard = json.loads(listener.stop())
+            logger.stop()
+            by = read_log(log)
+        return (j, heard, by), [{ch: len(m) for ch, m in by.items()}, heard["channels"]]
+
+    # check_unit, check_bus_and_master: 51 per unit, 50 bus and master.
+    expected = {f"PHUA_SCU{u}_STATE": 51 for u in range(8)} | {"PHUA_BUS_STATE": 50, "PHUA_MASTER_STATE": 50}
+    j, heard, by = udp_retries(run, expected)
     for ch, msgs in by.items():
         check_stamps(msgs, j["cycles"])
     for u in range(8):
@@ -450,41 +473,26 @@ def scope_figures(text):
     return units, frames, packets0
 
 
-def scope_channels():
-    return [f"PHUA_SCU{u}_STATE" for u in range(8)] + ["PHUA_BUS_STATE"]
-
-
-def scope_run(build):
-    """The scope's output and the log lcm-logger kept of it.  A receive
-    buffer of 4 MiB (as far as net.core.rmem_max allows) and one host thread:
-    the logger needs a core of this 2-core machine and room to keep up."""
-    with tempfile.TemporaryDirectory() as d:
-        log = os.path.join(d, "run.lcmlog")
-        logger = Background(["lcm-logger", "-q", f"--lcm-url={URL}&recv_buf_size=4194304", log])
-        out = run_ok([f"{build}/bin/scope", "--board", "robot", "--seconds", "3", "--threads", "1", "--lcm",
-                      URL]).stdout
-        logger.stop()
-        return out, read_log(log)
-
-
 def check_scope(build):
     """The robot board for 3 s: a message per unit and bus at each 20 ms
-    period's end, 3 s / 20 ms = 150, the last at the end.  The run is a burst
-    of 1 350 datagrams in a few tenths of a second; UDP drops what the logger
-    cannot take when the host deschedules it, and the simulation never waits.
-    A log that lacks some of the expected messages, and holds nothing else,
-    is that loss: the run, deterministic, is made again (at most 3 times)."""
-    stamps = {PERIOD * k for k in range(1, 151)}
-    for attempt in range(1, 4):
-        out, by = scope_run(build)
-        got = {c: {m.cycle for m in by.get(c, [])} for c in scope_channels()}
-        counts = [len(by.get(c, [])) for c in scope_channels()]
-        lost = any(n < 150 for n in counts) and all(g <= stamps for g in got.values()) and max(counts) <= 150
-        if not lost:
-            break
-        print(f"attempt {attempt}: {1350 - sum(counts)} of 1350 datagrams lost by UDP; again")
-    else:
-        fail("UDP lost datagrams in 3 runs of the scope")
+    period's end, 3 s / 20 ms = 150, the last at the end."""
+
+    def run():
+        # A receive buffer of 4 MiB (as far as net.core.rmem_max allows) and
+        # one host thread: the run is a burst of 1 350 datagrams in a few
+        # tenths of a second, and the logger needs a core of this 2-core
+        # machine and room to keep up.
+        with tempfile.TemporaryDirectory() as d:
+            log = os.path.join(d, "run.lcmlog")
+            logger = Background(["lcm-logger", "-q", f"--lcm-url={URL}&recv_buf_size=4194304", log])
+            out = run_ok([f"{build}/bin/scope", "--board", "robot", "--seconds", "3", "--threads", "1", "--lcm",
+                          URL]).stdout
+            logger.stop()
+            by = read_log(log)
+        return (out, by), [{ch: len(m) for ch, m in by.items()}]
+
+    expected = {f"PHUA_SCU{u}_STATE": 150 for u in range(8)} | {"PHUA_BUS_STATE": 150}
+    out, by = udp_retries(run, expected)
     units, frames, packets0 = scope_figures(out)
     for u, want in units.items():
         msgs = by.get(f"PHUA_SCU{u}_STATE", [])
