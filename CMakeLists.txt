@@ -4,8 +4,21 @@ project(pic18sim VERSION 0.1 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Optimised for speed by default (-O3 with link-time optimisation: the hot
+# paths cross the kernel, peripheral and MCU libraries), which the README's
+# speed table is measured with.  -DCMAKE_BUILD_TYPE=RelWithDebInfo for
+# profiling with line numbers; -DPIC18SIM_LTO=OFF for quicker relinks.
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+option(PIC18SIM_LTO "Link-time optimisation" ON)
+if(PIC18SIM_LTO)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT ipo_supported OUTPUT ipo_output LANGUAGES C CXX)
+  if(NOT ipo_supported)
+    message(FATAL_ERROR "link-time optimisation is not supported here (-DPIC18SIM_LTO=OFF to build without): ${ipo_output}")
+  endif()
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
