@@ -14,7 +14,7 @@ template <class... F> Overload(F...) -> Overload<F...>;
 bool in_span(uint64_t t, uint64_t from, uint64_t to) { return from <= t && t < to; }
 } // namespace
 
-Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns) {
+Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns), min_bit_ns_(bit_ns) {
     if (bit_ns == 0)
         throw std::invalid_argument("CAN bit time must be positive");
 }
@@ -23,6 +23,8 @@ int Bus::attach(Controller &c, NodeConfig config) {
     uint64_t bit = config.bit_ns ? config.bit_ns : bit_ns_;
     if (config.sample_permille == 0 || config.sample_permille >= 1000 || config.sjw_permille >= 1000)
         throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
+    touch();
+    min_bit_ns_ = std::min(min_bit_ns_, bit);
     int id = static_cast<int>(nodes_.size());
     nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000, bit * config.sjw_permille / 1000);
     published_.emplace_back();
@@ -33,8 +35,12 @@ void Bus::retime(int node, NodeTiming timing, uint64_t when) {
     if (timing.bit_ns == 0 || timing.sample_ns == 0 || timing.sample_ns >= timing.bit_ns ||
         timing.sjw_ns >= timing.bit_ns)
         throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
+    touch();
     // Not before what the engine has processed: a frame at once may have run ahead of now().
     nodes_.at(node).retime(timing.bit_ns, timing.sample_ns, timing.sjw_ns, std::max({when, now_, engine_}));
+    min_bit_ns_ = bit_ns_;
+    for (const Node &n : nodes_)
+        min_bit_ns_ = std::min(min_bit_ns_, n.bit_ns());
 }
 
 NodeTiming Bus::timing(int node) const {
@@ -42,14 +48,10 @@ NodeTiming Bus::timing(int node) const {
     return {n.bit_ns(), n.sample_time() - n.cell_start(), n.sjw_ns()};
 }
 
-uint64_t Bus::min_frame_latency_ns() const {
-    uint64_t bit = bit_ns_;
-    for (const Node &n : nodes_)
-        bit = std::min(bit, n.bit_ns());
-    return kMinDeliveryBits * bit;
-}
+uint64_t Bus::min_frame_latency_ns() const { return kMinDeliveryBits * min_bit_ns_; }
 
 void Bus::add_fault(const Fault &f) {
+    touch();
     auto check_node = [&](int n) {
         if (n != kAllNodes && (n < 0 || n >= static_cast<int>(nodes_.size())))
             throw std::invalid_argument("CAN fault names node " + std::to_string(n) + ", which is not attached");
@@ -84,7 +86,10 @@ void Bus::add_fault(const Fault &f) {
     std::sort(changes_.begin(), changes_.end());
 }
 
-void Bus::frame_ready(int node, uint64_t when) { nodes_.at(node).request(std::max(when, now_)); }
+void Bus::frame_ready(int node, uint64_t when) {
+    touch();
+    nodes_.at(node).request(std::max(when, now_));
+}
 
 void Bus::report(Report r) {
     r.seq = seq_++;
@@ -136,8 +141,8 @@ void Bus::advance_to(uint64_t t) {
 
 uint64_t Bus::next_event_time() const {
     uint64_t t = reports_.empty() ? kForever : reports_.top().when;
-    if (quiescent())
-        return std::min(t, quiet_until());
+    if (quiet())
+        return std::min(t, quiet_until_);
     for (const Node &n : nodes_)
         t = std::min(t, n.next_time());
     return std::max(t, now_);
@@ -145,17 +150,15 @@ uint64_t Bus::next_event_time() const {
 
 void Bus::run(uint64_t limit) {
     for (;;) {
-        if (quiescent()) {
-            uint64_t target = quiet_until();
-            if (target > limit) {
+        if (quiet()) {
+            if (quiet_until_ > limit) {
                 if (limit != kForever)
-                    for (Node &n : nodes_)
-                        n.skip_idle_until(limit + 1);
+                    skip_to_ = limit + 1;
                 return;
             }
-            for (Node &n : nodes_)
-                n.skip_idle_until(target);
+            skip_idle(quiet_until_);
         }
+        touch();
         uint64_t t = next_change_after(engine_);
         for (const Node &n : nodes_)
             t = std::min(t, n.next_time());
@@ -165,6 +168,30 @@ void Bus::run(uint64_t limit) {
         step(t);
         engine_ = std::max(engine_, t + 1); // a frame at once moves it further
     }
+}
+
+bool Bus::quiet() const {
+    if (quiet_ == Quiet::Unknown) {
+        quiet_ = quiescent() ? Quiet::Yes : Quiet::No;
+        if (quiet_ == Quiet::Yes)
+            quiet_until_ = quiet_until();
+    }
+    return quiet_ == Quiet::Yes;
+}
+
+// Skipping idle time to t leaves quiet_until() where it was (the skip stops
+// short of it), so the cache stays right; skips to later times compose.
+void Bus::skip_idle(uint64_t t) {
+    for (Node &n : nodes_)
+        n.skip_idle_until(t);
+    skip_to_ = 0;
+}
+
+// The nodes are about to change: they take their pending skip first.
+void Bus::touch() {
+    if (skip_to_)
+        skip_idle(skip_to_);
+    quiet_ = Quiet::Unknown;
 }
 
 void Bus::release(uint64_t t) {

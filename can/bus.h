@@ -86,6 +86,9 @@ private:
     bool first_delivery(uint64_t sof) override;
 
     void run(uint64_t limit);
+    bool quiet() const;
+    void skip_idle(uint64_t t);
+    void touch();
     void step(uint64_t t);
     void release(uint64_t t);
     bool quiescent() const;
@@ -113,6 +116,15 @@ private:
     bool level_ = true;
     bool fast_ = true;
     bool flips_ = false; // a bit-flip fault was added
+    uint64_t min_bit_ns_;
+    // The idle bus between windows: quiescent() and quiet_until() as last
+    // found, kept until something changes the nodes (touch), and the idle
+    // time the nodes are yet to skip, up to skip_to_ (0: none), applied
+    // before they are next used.  Skips pend only while the bus is quiet.
+    enum class Quiet : uint8_t { Unknown, No, Yes };
+    mutable Quiet quiet_ = Quiet::Unknown;
+    mutable uint64_t quiet_until_ = 0;
+    uint64_t skip_to_ = 0;
     uint64_t last_logged_sof_ = kForever;
     uint64_t seq_ = 0;
     struct Later {

@@ -174,6 +174,28 @@ TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
     EXPECT_EQ(b.received[0].second, f);
 }
 
+// The same recovery with the bus run in lock-step windows, as a System runs
+// it: the idle bus skips each window's time lazily, and the skips must add up
+// to the 128 x 11 recessive bits exactly.  437 ns windows, on no bit's grid.
+TEST(CanTiming, BusOffRecoveryInstantIsTheSameInShortWindows) {
+    Bus bus(kBit);
+    TestNode a, b;
+    bus.attach(a);
+    bus.attach(b);
+    Frame f = frame(0x555, {0x00});
+    uint64_t off = flip_to_bus_off(bus, f);
+    send(bus, 0, a, f, 0);
+    for (uint64_t t = 0; t < 10000000; t += 437) {
+        ASSERT_GE(bus.next_event_time(), bus.now());
+        bus.advance_to(t);
+    }
+    ASSERT_EQ(a.states.size(), 4u);
+    EXPECT_EQ(a.states[2], std::make_pair(off, Counters{256, 0, ErrorState::BusOff}));
+    EXPECT_EQ(a.states[3], std::make_pair(off + (6 + 128 * 11) * kBit, Counters{0, 0, ErrorState::Active}));
+    ASSERT_EQ(b.received.size(), 1u);
+    EXPECT_GT(b.received[0].first, a.states[3].first);
+}
+
 // A node disconnected and reconnected while bus-off stays bus-off: it sends
 // nothing until its 128 x 11 recessive bits, which go on counting while it
 // is off the wire (it reads its own recessive level) and after.
