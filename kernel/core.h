@@ -99,6 +99,11 @@ public:
     // request others must see at its cycle).  Nothing without a scheduler.
     void end_window_now();
     uint64_t window_end() const { return window_end_; }
+
+    // A model found that the run must stop (its own fault() says why): the
+    // MCU tests this one flag after each window instead of every model.
+    void note_fault() { faulted_ = true; }
+    bool faulted() const { return faulted_; }
     // Called when the window end is reached; the scheduler's fiber switch.
     void set_window_yield(void (*fn)(void *), void *ctx) { yield_fn_ = fn, yield_ctx_ = ctx; }
 
@@ -116,6 +121,7 @@ private:
     uint64_t attention_ = kNever;
     uint64_t deferred_ = 0; // the innermost sync's segment past its due point
     uint64_t window_end_ = kNever;
+    bool faulted_ = false;
     InterruptHook *irq_ = nullptr;
     void (*yield_fn_)(void *) = nullptr;
     void *yield_ctx_ = nullptr;

@@ -152,6 +152,7 @@ void Mcu::isa_fault(void *ctx, const std::string &message) { rt_fault(ctx, messa
 void Mcu::rt_fault(void *ctx, const char *message) {
     auto *m = static_cast<Mcu *>(ctx);
     m->fault_ = message;
+    m->core_.note_fault();
     for (;;)
         m->fiber_->yield();
 }
@@ -188,6 +189,7 @@ void Mcu::run_until(uint64_t cycle) {
         fiber_->resume();
     } catch (const FiberFault &f) {
         fault_ = describe(f);
+        core_.note_fault();
     }
     check_fault();
 }
@@ -213,6 +215,8 @@ std::string Mcu::describe(const FiberFault &f) const {
 }
 
 void Mcu::check_fault() {
+    if (!core_.faulted()) [[likely]]
+        return;
     if (fault_.empty() && !irq_.fault().empty())
         fault_ = irq_.fault();
     if (fault_.empty() && !usart_.fault().empty())

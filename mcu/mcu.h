@@ -114,6 +114,18 @@ private:
     pic18_clock own_clock_{0, 0};
     pic18_rt rt_{};
     Core core_;
+    // What a window reads besides the core, beside it: an MCU's window
+    // touches few cache lines, and a window visits every MCU.
+    uint64_t spin_skipped_ = 0;
+    uint64_t fiber_resumes_ = 0;
+    // The last spin-loop check: which loop, at what cycle, under what horizon.
+    const pic18_spin_loop *spin_loop_ = nullptr;
+    uint64_t spin_at_ = 0, spin_horizon_ = 0;
+    // A loop that may be parked: skipped to the horizon, its header's check
+    // (its only one) due next at park_at_; cleared when the firmware goes on.
+    const pic18_spin_loop *park_loop_ = nullptr;
+    uint64_t park_at_ = 0;
+    uint64_t parked_windows_ = 0;
     SfrBus bus_;
     InterruptController irq_;
     Ports ports_;
@@ -129,16 +141,6 @@ private:
     std::optional<FirmwareFault> fault_report_;
     bool main_returned_ = false;
     uint64_t main_returned_at_ = 0;
-    uint64_t spin_skipped_ = 0;
-    uint64_t fiber_resumes_ = 0;
-    // The last spin-loop check: which loop, at what cycle, under what horizon.
-    const pic18_spin_loop *spin_loop_ = nullptr;
-    uint64_t spin_at_ = 0, spin_horizon_ = 0;
-    // A loop that may be parked: skipped to the horizon, its header's check
-    // (its only one) due next at park_at_; cleared when the firmware goes on.
-    const pic18_spin_loop *park_loop_ = nullptr;
-    uint64_t park_at_ = 0;
-    uint64_t parked_windows_ = 0;
 };
 
 } // namespace pic18

@@ -73,6 +73,7 @@ void System::run_block(std::size_t block, uint64_t end) {
     BlockResult &r = results_[block];
     if (r.fault || r.error)
         r = {};
+    r.earliest = kNever;
     try {
         for (std::size_t i = block_begin_[block]; i < block_begin_[block + 1]; ++i) {
             try {
@@ -81,6 +82,7 @@ void System::run_block(std::size_t block, uint64_t end) {
                 if (!r.fault || f.cycle < r.fault->cycle)
                     r.fault = f;
             }
+            r.earliest = std::min(r.earliest, mcus_[i]->now());
         }
     } catch (...) {
         r.error = std::current_exception();
@@ -119,8 +121,8 @@ void System::run_until(uint64_t cycle) {
             continue;
         // An MCU stops early at a CAN request; the bus catches up to the
         // earliest MCU, and the next window starts there.
-        for (auto &m : mcus_)
-            now_ = std::min(now_, m->now());
+        for (const BlockResult &r : results_)
+            now_ = std::min(now_, r.earliest);
         host_time::Scope bus(host_time::Area::Bus);
         can_->advance_to(mcus_.front()->can().to_ns(now_));
     }

@@ -55,10 +55,12 @@ public:
 
 private:
     // What one block of MCUs did in a window: the earliest fault, or an error
-    // that is not the firmware's.
+    // that is not the firmware's, and the earliest MCU's cycle at its end
+    // (read while the block's MCUs are in its thread's cache).
     struct alignas(64) BlockResult {
         std::optional<FirmwareFault> fault;
         std::exception_ptr error;
+        uint64_t earliest = kNever;
     };
     uint64_t window_end(uint64_t cycle);
     void run_block(std::size_t block, uint64_t end);

@@ -116,6 +116,7 @@ can::Counters CanModule::counters() const { return can_bus_ ? can_bus_->counters
 void CanModule::stop(const std::string &why) {
     if (fault_.empty())
         fault_ = why;
+    core_.note_fault();
 }
 
 // ---- CANCON, CANSTAT, configuration registers ----

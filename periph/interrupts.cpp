@@ -211,6 +211,7 @@ void InterruptController::service(Vector v) {
     if (!isr_[i] && !context_isr_[i]) {
         fault_ = std::string("interrupt taken on the ") + (v == Vector::High ? "high" : "low") +
                  "-priority vector, but the firmware has no such ISR";
+        core_.note_fault();
         bus_.set_bit(sfr::INTCON, gie_bit, false);
         refresh(0);
         return;

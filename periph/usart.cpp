@@ -43,6 +43,7 @@ void Usart::set_status(Irq flag, bool on) {
 void Usart::stop(const std::string &why) {
     if (fault_.empty())
         fault_ = why;
+    core_.note_fault();
 }
 
 // ---- Registers ----
