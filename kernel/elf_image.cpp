@@ -59,7 +59,8 @@ void ElfImage::read_segments() {
             continue;
         inside(p.p_offset, p.p_filesz, p.p_type == PT_LOAD ? "loadable segment" : "dynamic section");
         if (p.p_type == PT_LOAD)
-            loads_.push_back({p.p_vaddr, p.p_offset, p.p_filesz});
+            loads_.push_back(
+                {p.p_vaddr, p.p_offset, p.p_filesz, p.p_memsz, (p.p_flags & PF_W) != 0, (p.p_flags & PF_X) != 0});
     }
     if (h.e_shnum == 0)
         return;

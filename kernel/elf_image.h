@@ -26,6 +26,14 @@ public:
     // code holds this offset from the load address.
     std::optional<std::string> function_at(uint64_t offset) const;
 
+    // A loadable segment: where it goes from the load address, where its
+    // bytes lie in the file, and whether the loader maps it writable.
+    struct Load {
+        uint64_t vaddr, offset, filesz, memsz;
+        bool writable, executable;
+    };
+    const std::vector<Load> &loads() const { return loads_; }
+
 private:
     struct Section {
         uint32_t type;
@@ -47,9 +55,6 @@ private:
 
     std::string path_;
     std::vector<char> bytes_;
-    struct Load {
-        uint64_t vaddr, offset, filesz;
-    };
     std::vector<Load> loads_;
     std::vector<Section> sections_;
 };

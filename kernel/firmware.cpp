@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -36,6 +37,17 @@ std::vector<char> read_file(const std::string &path) {
     return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+int memory_file(const std::string &path, const std::vector<char> &bytes) {
+    int fd = memfd_create("pic18sim-firmware", MFD_CLOEXEC);
+    if (fd < 0)
+        fail(path, std::string("memfd_create: ") + std::strerror(errno));
+    if (::write(fd, bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size())) {
+        ::close(fd);
+        fail(path, "cannot load: short write to its memory file");
+    }
+    return fd;
+}
+
 // The marker the pass leaves, read from the file: a shared object without it
 // is refused before dlopen could run its constructors.
 void check_marker(const ElfImage &elf) {
@@ -61,26 +73,27 @@ std::shared_ptr<const FirmwareImage> FirmwareImage::load(const std::string &path
     return img;
 }
 
+FirmwareImage::FirmwareImage(ElfImage elf) : elf_(std::move(elf)), shared_fd_(memory_file(path(), bytes())) {}
+
+FirmwareImage::~FirmwareImage() { ::close(shared_fd_); }
+
 FirmwareInstance::FirmwareInstance(std::shared_ptr<const FirmwareImage> image) : image_(std::move(image)) {
     const std::string &path = image_->path();
-    int fd = memfd_create("pic18sim-firmware", MFD_CLOEXEC);
-    if (fd < 0)
-        fail(path, std::string("memfd_create: ") + std::strerror(errno));
-    const std::vector<char> &b = image_->bytes();
-    bool written = ::write(fd, b.data(), b.size()) == static_cast<ssize_t>(b.size());
+    // A file of its own: glibc loads a file it has loaded already only once
+    // (it compares names and inodes).  The descriptor stays open while the
+    // instance lives, or its /proc/self/fd name would come back for the next.
+    int fd = memory_file(path, image_->bytes());
     std::string proc = "/proc/self/fd/" + std::to_string(fd);
-    // The descriptor stays open while the instance lives: glibc reuses an
-    // already loaded object whose file name matches, and a closed fd's
-    // /proc/self/fd name would come back for the next instance.
-    handle_ = written ? dlopen(proc.c_str(), RTLD_NOW | RTLD_LOCAL) : nullptr;
+    handle_ = dlopen(proc.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle_) {
         const char *err = dlerror();
         ::close(fd);
-        fail(path, std::string("cannot load: ") + (err ? err : "short write"));
+        fail(path, std::string("cannot load: ") + (err ? err : "dlopen failed"));
     }
     fd_ = fd;
     try {
         resolve_entry_points();
+        share_read_only_segments();
     } catch (...) {
         release();
         throw;
@@ -101,6 +114,46 @@ void FirmwareInstance::resolve_entry_points() {
         fail(path, "the firmware has no main()");
     isr_high_ = reinterpret_cast<Entry>(symbol("__pic18_isr_high", false));
     isr_low_ = reinterpret_cast<Entry>(symbol("__pic18_isr_low", false));
+}
+
+// The pages of each read-only segment are mapped again from the image's
+// memory file, which holds the same bytes: the instances then run one copy
+// of the code.  Not a page a writable segment shares, nor one past the end
+// of the file, nor where the loaded bytes differ from the file's (a
+// relocation wrote there): those stay private.
+void FirmwareInstance::share_read_only_segments() {
+    link_map *map = nullptr;
+    long page_size = sysconf(_SC_PAGESIZE);
+    if (dlinfo(handle_, RTLD_DI_LINKMAP, &map) != 0 || page_size <= 0)
+        return;
+    auto page = static_cast<uint64_t>(page_size);
+    const std::vector<char> &bytes = image_->bytes();
+    const std::vector<ElfImage::Load> &loads = image_->elf().loads();
+    auto writable_page = [&](uint64_t p) {
+        return std::any_of(loads.begin(), loads.end(), [&](const ElfImage::Load &w) {
+            return w.writable && p + page > w.vaddr && p < w.vaddr + w.memsz;
+        });
+    };
+    for (const ElfImage::Load &l : loads) {
+        if (l.writable || l.filesz == 0 || l.memsz != l.filesz || (l.offset - l.vaddr) % page != 0)
+            continue;
+        uint64_t begin = l.vaddr / page * page, end = (l.vaddr + l.filesz + page - 1) / page * page;
+        while (begin < end && writable_page(begin))
+            begin += page;
+        while (end > begin && (writable_page(end - page) || l.offset - l.vaddr + end > bytes.size()))
+            end -= page;
+        if (begin >= end)
+            continue;
+        char *at = reinterpret_cast<char *>(map->l_addr + begin);
+        uint64_t offset = l.offset - l.vaddr + begin;
+        if (std::memcmp(at, bytes.data() + offset, end - begin) != 0)
+            continue;
+        int prot = PROT_READ | (l.executable ? PROT_EXEC : 0);
+        // A failed MAP_FIXED may have unmapped the range: the instance is unusable then.
+        if (mmap(at, end - begin, prot, MAP_PRIVATE | MAP_FIXED, image_->shared_fd(), static_cast<off_t>(offset)) ==
+            MAP_FAILED)
+            fail(image_->path(), std::string("cannot map its code: ") + std::strerror(errno));
+    }
 }
 
 void FirmwareInstance::install(const pic18_rt *rt) {

@@ -1,7 +1,9 @@
 // Loading firmware shared objects built by pic18-cc.  A FirmwareImage is a
 // validated file; each FirmwareInstance is a private copy of it loaded
 // through an anonymous memory file, so every MCU has its own globals and any
-// number of instances of one firmware can run in one process.
+// number of instances of one firmware can run in one process.  The copies
+// share one firmware's code and constants in host memory (and so in the
+// host's caches): only the writable segments are each instance's own.
 #pragma once
 
 #include "kernel/elf_image.h"
@@ -25,13 +27,20 @@ public:
     // Reads and checks the file (its ELF structure and the pass's marker,
     // before any of it is mapped); throws FirmwareError with a one-line reason.
     static std::shared_ptr<const FirmwareImage> load(const std::string &path);
-    explicit FirmwareImage(ElfImage elf) : elf_(std::move(elf)) {}
+    // Keeps the bytes in an anonymous memory file too: the instances map
+    // their read-only segments from it (FirmwareInstance).
+    explicit FirmwareImage(ElfImage elf);
+    ~FirmwareImage();
+    FirmwareImage(const FirmwareImage &) = delete;
+    FirmwareImage &operator=(const FirmwareImage &) = delete;
     const std::string &path() const { return elf_.path(); }
     const std::vector<char> &bytes() const { return elf_.bytes(); }
     const ElfImage &elf() const { return elf_; }
+    int shared_fd() const { return shared_fd_; }
 
 private:
     ElfImage elf_;
+    int shared_fd_ = -1;
 };
 
 class FirmwareInstance {
@@ -60,6 +69,7 @@ public:
 
 private:
     void resolve_entry_points();
+    void share_read_only_segments();
     void release();
     void *symbol(const char *name, bool required) const;
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 using namespace pic18;
 using namespace pic18::test;
@@ -114,6 +116,44 @@ TEST(FirmwareInstances, TwoInstancesKeepSeparateState) {
     a.run_until(20 * 256 + 100);
     EXPECT_EQ(a.bus().get(sfr::LATB), 20);
     EXPECT_EQ(b.bus().get(sfr::LATB), 30);
+}
+
+namespace {
+
+// The mapping holding a host address, from /proc/self/maps: its permissions
+// and the inode of the file it maps.
+std::pair<std::string, std::string> mapping_of(const void *address) {
+    auto a = reinterpret_cast<uintptr_t>(address);
+    std::ifstream maps("/proc/self/maps");
+    for (std::string line; std::getline(maps, line);) {
+        std::istringstream in(line);
+        std::string range, perms, offset, dev, inode;
+        in >> range >> perms >> offset >> dev >> inode;
+        uintptr_t from = std::stoull(range.substr(0, range.find('-')), nullptr, 16);
+        uintptr_t to = std::stoull(range.substr(range.find('-') + 1), nullptr, 16);
+        if (from <= a && a < to)
+            return {perms, inode};
+    }
+    return {};
+}
+
+} // namespace
+
+// Each instance has its own globals (above) but the instances of one
+// firmware run one copy of its code: their code pages map one file.
+TEST(FirmwareInstances, TwoInstancesRunOneCopyOfTheCode) {
+    auto fw = firmware("instance_state");
+    Mcu a(config(true, "a"), fw), b(config(true, "b"), fw);
+    auto main_a = reinterpret_cast<const void *>(a.firmware()->main());
+    auto main_b = reinterpret_cast<const void *>(b.firmware()->main());
+    ASSERT_NE(main_a, main_b);
+    auto [perms_a, file_a] = mapping_of(main_a);
+    auto [perms_b, file_b] = mapping_of(main_b);
+    EXPECT_EQ(perms_a, "r-xp");
+    EXPECT_EQ(perms_b, "r-xp");
+    EXPECT_EQ(file_a, file_b);
+    auto [data_perms, data_a] = mapping_of(a.firmware()->clock());
+    EXPECT_NE(data_a, file_a) << "the runtime area is each instance's own";
 }
 
 // More instances than dlmopen's 16 namespaces, each with its own count.
