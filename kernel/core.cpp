@@ -7,16 +7,17 @@ namespace pic18 {
 
 // The armed events are kept sorted latest first, so that the earliest -
 // the horizon's, and the next to fire - is the last one.  Ties at a cycle
-// fire in arming order: the later armed sorts before (Event's order_).
+// fire in arming order: a new event goes before every one due at or before
+// its cycle.  Most are armed for soon (a timer's next period), so its place
+// is sought from the back.
 void Core::schedule(Event &e, uint64_t at) {
     if (e.armed())
         unlink(e);
     e.when_ = at;
-    e.order_ = next_order_++;
-    auto later = [](const Event *a, const Event *b) {
-        return a->when_ > b->when_ || (a->when_ == b->when_ && a->order_ > b->order_);
-    };
-    armed_.insert(std::upper_bound(armed_.begin(), armed_.end(), &e, later), &e);
+    auto place = armed_.end();
+    while (place != armed_.begin() && place[-1]->when_ <= at)
+        --place;
+    armed_.insert(place, &e);
     earliest_ = armed_.back()->when_;
     update_horizon();
 }
@@ -33,7 +34,7 @@ void Core::unlink(Event &e) {
     if (armed_.back() == &e)
         armed_.pop_back();
     else
-        armed_.erase(std::find(armed_.begin(), armed_.end(), &e));
+        armed_.erase(std::find(armed_.rbegin(), armed_.rend(), &e).base() - 1);
     e.when_ = kNever;
     earliest_ = armed_.empty() ? kNever : armed_.back()->when_;
 }

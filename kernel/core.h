@@ -31,7 +31,6 @@ private:
     void *owner_;
     Handler handler_;
     uint64_t when_ = kNever;
-    uint64_t order_ = 0; // arming order: ties at one cycle fire in this order
 };
 
 // Consulted at each sync point; the MCU's interrupt controller implements it.
@@ -117,7 +116,6 @@ private:
     pic18_clock *clock_;
     std::vector<Event *> armed_; // latest first: the earliest is at the back
     uint64_t earliest_ = kNever; // armed_.back()'s cycle
-    uint64_t next_order_ = 0;
     uint64_t attention_ = kNever;
     uint64_t deferred_ = 0; // the innermost sync's segment past its due point
     uint64_t window_end_ = kNever;
