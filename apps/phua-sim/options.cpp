@@ -42,13 +42,6 @@ double parse_seconds(const std::string &v) {
     return *d;
 }
 
-double parse_pace(const std::string &v) {
-    std::optional<double> d = cli::number(v);
-    if (!d || !(*d >= 0) || !std::isfinite(*d))
-        throw UsageError("--pace wants a number >= 0 (1 = real time, 0 = as fast as possible), not '" + v + "'");
-    return *d;
-}
-
 bool is_pin(const std::string &p) {
     static const std::string ports = "ABC";
     if (p.size() != 3 || p[0] != 'R' || ports.find(p[1]) == std::string::npos || p[2] < '0' || p[2] > '7')
@@ -119,7 +112,7 @@ void build(CLI::App &app, PhuaOptions &o) {
         app, "--seconds", "S", [&o](const std::string &v) { o.seconds = parse_seconds(v); },
         "simulated time to run, > 0 (default: until SIGINT or\nSIGTERM)");
     cli::add_value(
-        app, "--pace", "FACTOR", [&o](const std::string &v) { o.pace = parse_pace(v); },
+        app, "--pace", "FACTOR", [&o](const std::string &v) { o.pace = cli::parse_pace(v); },
         "simulated seconds per wall second (default 1: real\ntime); 0 runs as fast as possible");
     app.add_option("--pty", o.pty_link, "also make a symlink PATH to the USART's pseudo-terminal")->option_text("PATH");
     app.add_option("--vcd", o.vcd_path, "write the --trace pins as a VCD, time unit 1 Tcy")->option_text("FILE");

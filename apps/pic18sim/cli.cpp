@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <ranges>
@@ -66,6 +67,13 @@ void add_threads_option(CLI::App &app, unsigned &threads) {
             threads = static_cast<unsigned>(*n);
         },
         "host threads for the MCUs, 1 to 64 (default: this machine's\ncores); the results are the same for any number");
+}
+
+double parse_pace(const std::string &v) {
+    std::optional<double> d = number(v);
+    if (!d || !(*d >= 0) || !std::isfinite(*d))
+        throw UsageError("--pace wants a number >= 0 (1 = real time, 0 = as fast as possible), not '" + v + "'");
+    return *d;
 }
 
 void parse(CLI::App &app, const std::vector<std::string> &args) {

@@ -40,6 +40,8 @@ CLI::Option *add_value(CLI::App &app, const std::string &name, const std::string
 // --threads N: the host threads the MCUs run on (System::set_threads),
 // a whole number from 1 to 64; `threads` holds the default until given.
 void add_threads_option(CLI::App &app, unsigned &threads);
+// --pace FACTOR: simulated seconds per wall second, 0 as fast as possible.
+double parse_pace(const std::string &v);
 
 // Parses `args` (without the program name) into `app`; throws UsageError
 // naming the option for an unknown option or a missing value, or with

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 using namespace scope;
 
@@ -218,6 +219,12 @@ void print_header(const ScopeOptions &o, Bench &b, uint64_t end, Window w) {
                     format_seconds(o.from).c_str(), format_seconds(o.to).c_str());
 }
 
+// --pace: the run waits until `wall_s` wall seconds from `start` have passed.
+void hold_pace(std::chrono::steady_clock::time_point start, double wall_s) {
+    std::this_thread::sleep_until(
+        start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(wall_s)));
+}
+
 // --lcm: the link and what it publishes; its commands act on the bench.
 struct Lcm {
     telemetry::Link link;
@@ -256,8 +263,14 @@ int run(const ScopeOptions &o) {
         stream.emplace(*vcd, tcy_ps, b.digital(), b.analog(), w.begin, w.end);
     std::unique_ptr<Lcm> lcm = o.lcm_url.empty() ? nullptr : std::make_unique<Lcm>(o.lcm_url, b);
     std::function<void(uint64_t)> at_period;
-    if (lcm)
-        at_period = [&lcm](uint64_t cycle) { lcm->at_period(cycle); };
+    auto start = std::chrono::steady_clock::now();
+    if (lcm || o.pace > 0)
+        at_period = [&lcm, &o, start, tcy_ps](uint64_t cycle) {
+            if (lcm)
+                lcm->at_period(cycle);
+            if (o.pace > 0)
+                hold_pace(start, static_cast<double>(cycle) * static_cast<double>(tcy_ps) * 1e-12 / o.pace);
+        };
     end = std::max<uint64_t>(1, b.run(end, w, stream ? &*stream : nullptr, at_period));
     if (lcm)
         lcm->finish(end);

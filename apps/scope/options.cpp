@@ -140,7 +140,7 @@ namespace {
 
 constexpr const char *kUsage = R"(usage: scope [--board NAME] [--seconds S] [--from S] [--to S] [--vcd FILE]
              [--png FILE] [--trace SIGNALS] [--firmware FILE] [--scu N]
-             [--no-spin-ff] [--threads N]
+             [--no-spin-ff] [--threads N] [--pace FACTOR] [--lcm URL]
 )";
 
 constexpr const char *kDescription = R"(Runs a board for S seconds of simulated time, records the signals, prints the
@@ -222,6 +222,10 @@ void build(CLI::App &app, ScopeOptions &o) {
         "--no-spin-ff", [&o] { o.spin_fast_forward = false; },
         "run spin loops iteration by iteration (same results, slower)");
     pic18::cli::add_threads_option(app, o.threads);
+    pic18::cli::add_value(
+        app, "--pace", "FACTOR", [&o](const std::string &v) { o.pace = pic18::cli::parse_pace(v); },
+        "at most FACTOR simulated seconds per wall second, held at\nevery 20 ms (1: real time; default 0: as fast "
+        "as\npossible), for --lcm listeners that must keep up");
     telemetry::add_lcm_option(app, o.lcm_url, "publish the units' and the bus's figures every 20 ms");
     pic18::cli::add_help_flag(app, o.help);
 }

@@ -25,6 +25,7 @@ struct ScopeOptions {
     std::string lcm_url; // --lcm: telemetry and commands (docs/telemetry.md), or empty
     bool spin_fast_forward = true;
     unsigned threads = pic18::System::default_threads(); // --threads N
+    double pace = 0; // --pace: simulated seconds per wall second at most; 0: as fast as possible
     bool help = false;
 };
 

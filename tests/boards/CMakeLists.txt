@@ -41,6 +41,7 @@ scope_test(deterministic ${scope_check} deterministic ${scope} ${pwm3})
 set_tests_properties(cli_scope_deterministic PROPERTIES LABELS "cli;determinism")
 scope_test(unknown_option ${scope_error} 2 "^scope: unknown option '--frobnicate'" --frobnicate)
 scope_test(bad_seconds ${scope_error} 2 "--seconds wants a number of seconds > 0" --seconds -1)
+scope_test(bad_pace ${scope_error} 2 "--pace wants a number >= 0 .*, not 'fast'" --pace fast)
 scope_test(unknown_board ${scope_error} 2 "unknown board 'master' .boards: slave, slave-silent, robot." --board master)
 scope_test(unknown_signal ${scope_error} 2 "unknown signal 'RD0' in --trace" --trace RC0,RD0)
 scope_test(unwritable_vcd ${scope_error} 2 "cannot write /nonexistent/s.vcd"

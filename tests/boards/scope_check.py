@@ -45,7 +45,7 @@ def rows(out):
 
 def help_lists_everything(scope):
     out = run([scope, "--help"])
-    for word in ("--board", "--seconds", "--from", "--to", "robot", "u3.RC0", "--vcd", "--png", "--trace", "--firmware", "--scu", "--no-spin-ff",
+    for word in ("--board", "--seconds", "--from", "--to", "robot", "u3.RC0", "--vcd", "--png", "--trace", "--firmware", "--scu", "--no-spin-ff", "--pace",
                  "--help", "slave-silent", "RA0-RA5", "AN0", "servo0", "FL", "FR", "RL", "RR", "jitter"):
         if word not in out:
             fail(f"--help does not mention {word}")
@@ -161,10 +161,13 @@ def deterministic(scope, fw, board="slave-silent", seconds="0.1"):
         a = outputs(scope, args, tmp, "a", [])
         b = outputs(scope, args, tmp, "b", [])
         c = outputs(scope, args, tmp, "c", ["--no-spin-ff"])
+        d = outputs(scope, args, tmp, "d", ["--pace", "4"])
     if a != b:
         fail("two runs gave different outputs")
     if a != c:
         fail("--no-spin-ff gave different outputs")
+    if a != d:
+        fail("--pace gave different outputs")
     print(f"ok: identical VCD ({len(a[0])} bytes), PNG ({len(a[1])} bytes) and table")
 
 

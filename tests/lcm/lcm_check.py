@@ -478,15 +478,16 @@ def check_scope(build):
     period's end, 3 s / 20 ms = 150, the last at the end."""
 
     def run():
-        # A receive buffer of 4 MiB (as far as net.core.rmem_max allows) and
-        # one host thread: the run is a burst of 1 350 datagrams in a few
-        # tenths of a second, and the logger needs a core of this 2-core
-        # machine and room to keep up.
+        # A receive buffer of 4 MiB (as far as net.core.rmem_max allows), one
+        # host thread and --pace 3: unpaced, the run is a burst of 1 350
+        # datagrams in under 0.2 s, and a logger that loses the core for
+        # that long (ctest runs two tests on this 2-core machine) loses
+        # dozens; paced, they come over a second.
         with tempfile.TemporaryDirectory() as d:
             log = os.path.join(d, "run.lcmlog")
             logger = Background(["lcm-logger", "-q", f"--lcm-url={URL}&recv_buf_size=4194304", log])
-            out = run_ok([f"{build}/bin/scope", "--board", "robot", "--seconds", "3", "--threads", "1", "--lcm",
-                          URL]).stdout
+            out = run_ok([f"{build}/bin/scope", "--board", "robot", "--seconds", "3", "--threads", "1", "--pace", "3",
+                          "--lcm", URL]).stdout
             logger.stop()
             by = read_log(log)
         return (out, by), [{ch: len(m) for ch, m in by.items()}]
