@@ -148,14 +148,23 @@ static uint64_t flip_to_bus_off(Bus &bus, const Frame &f) {
     return off;
 }
 
-TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
-    Bus bus(kBit);
+// Nodes a and b, a sending f into flip_to_bus_off's flips: bus-off at `off`.
+struct BusOffPair {
+    Bus bus{kBit};
     TestNode a, b;
-    bus.attach(a);
-    bus.attach(b);
     Frame f = frame(0x555, {0x00});
-    uint64_t expected_off = flip_to_bus_off(bus, f);
-    send(bus, 0, a, f, 0);
+    uint64_t off = 0;
+    BusOffPair() {
+        bus.attach(a);
+        bus.attach(b);
+        off = flip_to_bus_off(bus, f);
+        send(bus, 0, a, f, 0);
+    }
+};
+
+TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
+    BusOffPair p;
+    auto &[bus, a, b, f, expected_off] = p;
     bus.advance_to(10000000);
     ASSERT_EQ(a.states.size(), 4u);
     EXPECT_EQ(a.states[0].second.state, ErrorState::Warning);
@@ -178,13 +187,8 @@ TEST(CanTiming, BitErrorsToBusOffAndRecoveryAfter128x11RecessiveBits) {
 // it: the idle bus skips each window's time lazily, and the skips must add up
 // to the 128 x 11 recessive bits exactly.  437 ns windows, on no bit's grid.
 TEST(CanTiming, BusOffRecoveryInstantIsTheSameInShortWindows) {
-    Bus bus(kBit);
-    TestNode a, b;
-    bus.attach(a);
-    bus.attach(b);
-    Frame f = frame(0x555, {0x00});
-    uint64_t off = flip_to_bus_off(bus, f);
-    send(bus, 0, a, f, 0);
+    BusOffPair p;
+    auto &[bus, a, b, f, off] = p;
     for (uint64_t t = 0; t < 10000000; t += 437) {
         ASSERT_GE(bus.next_event_time(), bus.now());
         bus.advance_to(t);
@@ -200,14 +204,9 @@ TEST(CanTiming, BusOffRecoveryInstantIsTheSameInShortWindows) {
 // nothing until its 128 x 11 recessive bits, which go on counting while it
 // is off the wire (it reads its own recessive level) and after.
 TEST(CanTiming, ReconnectingDuringBusOffDoesNotEndIt) {
-    Bus bus(kBit);
-    TestNode a, b;
-    bus.attach(a);
-    bus.attach(b);
-    Frame f = frame(0x555, {0x00});
-    uint64_t off = flip_to_bus_off(bus, f);
+    BusOffPair p;
+    auto &[bus, a, b, f, off] = p;
     bus.add_fault(Disconnect{0, off + 100 * kBit, off + 200 * kBit});
-    send(bus, 0, a, f, 0);
     bus.advance_to(10000000);
     ASSERT_EQ(a.states.size(), 4u);
     EXPECT_EQ(a.states[2], std::make_pair(off, Counters{256, 0, ErrorState::BusOff}));
