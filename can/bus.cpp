@@ -12,6 +12,13 @@ template <class... F> struct Overload : F... { using F::operator()...; };
 template <class... F> Overload(F...) -> Overload<F...>;
 
 bool in_span(uint64_t t, uint64_t from, uint64_t to) { return from <= t && t < to; }
+
+// The shortest bit on the bus: its own, or a node's on another bit time.
+uint64_t shortest_bit(uint64_t bus_bit, const std::vector<Node> &nodes) {
+    for (const Node &n : nodes)
+        bus_bit = std::min(bus_bit, n.bit_ns());
+    return bus_bit;
+}
 } // namespace
 
 Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns), min_bit_ns_(bit_ns) {
@@ -24,10 +31,10 @@ int Bus::attach(Controller &c, NodeConfig config) {
     if (config.sample_permille == 0 || config.sample_permille >= 1000 || config.sjw_permille >= 1000)
         throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
     touch();
-    min_bit_ns_ = std::min(min_bit_ns_, bit);
     int id = static_cast<int>(nodes_.size());
     nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000, bit * config.sjw_permille / 1000);
     published_.emplace_back();
+    min_bit_ns_ = shortest_bit(bit_ns_, nodes_);
     return id;
 }
 
@@ -38,9 +45,7 @@ void Bus::retime(int node, NodeTiming timing, uint64_t when) {
     touch();
     // Not before what the engine has processed: a frame at once may have run ahead of now().
     nodes_.at(node).retime(timing.bit_ns, timing.sample_ns, timing.sjw_ns, std::max({when, now_, engine_}));
-    min_bit_ns_ = bit_ns_;
-    for (const Node &n : nodes_)
-        min_bit_ns_ = std::min(min_bit_ns_, n.bit_ns());
+    min_bit_ns_ = shortest_bit(bit_ns_, nodes_);
 }
 
 NodeTiming Bus::timing(int node) const {
