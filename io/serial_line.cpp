@@ -70,18 +70,29 @@ void SerialLine::start_frame(uint64_t at) {
     // The USART looks at a start bit only while receiving.
     stats_.unheard += mcu_.usart().receiving() ? 0 : 1;
     rx_pin_.drive_external(at, false); // start bit
-    mcu_.core().schedule(tx_edge_, bit_edge(at, tx_bit_, 1, 0));
+    schedule_next_edge(false);
 }
 
 void SerialLine::on_tx_edge(void *self, uint64_t when) { static_cast<SerialLine *>(self)->drive_edge(when); }
 
+// Boundary k of the frame begins data bit k - 1, or the stop bit (k = n + 1),
+// or ends the frame (k = n + 2).
+bool SerialLine::tx_level(unsigned k) const { return k > config_.data_bits || ((tx_word_ >> (k - 1)) & 1); }
+
+// Only the boundaries where the level changes are events; the frame's end is one.
+void SerialLine::schedule_next_edge(bool level) {
+    unsigned end = config_.data_bits + 2;
+    while (tx_next_ < end && tx_level(tx_next_) == level)
+        ++tx_next_;
+    mcu_.core().schedule(tx_edge_, bit_edge(tx_start_, tx_bit_, tx_next_, 0));
+}
+
 void SerialLine::drive_edge(uint64_t at) {
-    unsigned n = config_.data_bits;
-    if (tx_next_ <= n + 1) {
-        bool level = tx_next_ > n || ((tx_word_ >> (tx_next_ - 1)) & 1);
+    if (tx_next_ <= config_.data_bits + 1) {
+        bool level = tx_level(tx_next_);
         rx_pin_.drive_external(at, level);
         ++tx_next_;
-        mcu_.core().schedule(tx_edge_, bit_edge(tx_start_, tx_bit_, tx_next_, 0));
+        schedule_next_edge(level);
         return;
     }
     ++stats_.sent;
@@ -92,44 +103,44 @@ void SerialLine::drive_edge(uint64_t at) {
 
 // ---- Receiver: decodes RC6 ----
 
-bool SerialLine::line_before(uint64_t cycle) const { return line_changed_ >= cycle ? line_prev_ : line_; }
-
 void SerialLine::on_tx_line(uint64_t cycle, bool level) {
-    if (cycle != line_changed_) {
-        line_prev_ = line_;
-        line_changed_ = cycle;
-    }
-    line_ = level;
+    if (!rx_busy_)
+        line_.forget_before(cycle);
+    line_.change(cycle, level);
     if (level || rx_busy_)
         return;
     rx_busy_ = true;
+    rx_started_ = false;
     rx_start_ = cycle;
     rx_bit_ = bit_cycles();
-    rx_index_ = 0;
-    rx_word_ = 0;
-    mcu_.core().schedule(rx_sample_, bit_edge(cycle, rx_bit_, 0, 0.5));
+    mcu_.core().schedule(rx_sample_, sample_cycle(0));
 }
+
+uint64_t SerialLine::sample_cycle(unsigned k) const { return bit_edge(rx_start_, rx_bit_, k, 0.5); }
 
 void SerialLine::on_rx_sample(void *self, uint64_t when) { static_cast<SerialLine *>(self)->sample(when); }
 
+// Two events a word, at the start bit's centre (it may turn out a glitch)
+// and at the stop bit's, where the data bits are read from the line's history.
 void SerialLine::sample(uint64_t at) {
-    bool v = line_before(at);
     unsigned n = config_.data_bits;
-    if (rx_index_ == 0 && v) { // not a start bit after all
-        rx_busy_ = false;
+    if (!rx_started_) {
+        if (line_.before(at)) {
+            rx_busy_ = false;
+            return;
+        }
+        rx_started_ = true;
+        mcu_.core().schedule(rx_sample_, sample_cycle(n + 1));
         return;
     }
-    if (rx_index_ == n + 1) {
-        rx_busy_ = false;
-        ++stats_.received;
-        stats_.framing_errors += v ? 0 : 1;
-        sink_.received(SerialWord{at, rx_word_, !v});
-        return;
-    }
-    if (rx_index_ > 0 && v)
-        rx_word_ |= static_cast<uint16_t>(1u << (rx_index_ - 1));
-    ++rx_index_;
-    mcu_.core().schedule(rx_sample_, bit_edge(rx_start_, rx_bit_, rx_index_, 0.5));
+    rx_busy_ = false;
+    uint16_t word = 0;
+    for (unsigned k = 1; k <= n; ++k)
+        word = static_cast<uint16_t>(word | (line_.before(sample_cycle(k)) ? 1u << (k - 1) : 0u));
+    bool stop = line_.before(at);
+    ++stats_.received;
+    stats_.framing_errors += stop ? 0 : 1;
+    sink_.received(SerialWord{at, word, !stop});
 }
 
 } // namespace pic18

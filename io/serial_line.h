@@ -2,12 +2,14 @@
 // modelled bit by bit.  Its transmitter drives RC7 with start, data and stop
 // bits timed in simulated cycles at ITS baud; the MCU's receiver samples that
 // waveform at the MCU's own bit timing.  Its receiver decodes RC6 at its own
-// baud, one sample at the centre of each bit.  So a baud mismatch corrupts
+// baud, one sample at the centre of each bit (read from the line's history
+// when the stop bit's comes, so a word costs two events).  So a baud mismatch corrupts
 // both directions the way it does on a real line.  Words it decodes go to a
 // ByteEndpoint: an in-memory stream for tests, a pseudo-terminal for the
 // runner (usart_pty.h).
 #pragma once
 
+#include "kernel/line_history.h"
 #include "mcu/mcu.h"
 
 #include <cstdint>
@@ -75,10 +77,12 @@ public:
 
 private:
     void start_frame(uint64_t at);
+    bool tx_level(unsigned k) const;
+    void schedule_next_edge(bool level);
     void drive_edge(uint64_t at);
     void on_tx_line(uint64_t cycle, bool level);
+    uint64_t sample_cycle(unsigned k) const;
     void sample(uint64_t at);
-    bool line_before(uint64_t cycle) const;
     uint64_t bit_edge(uint64_t start, double bit, unsigned k, double fraction) const;
     static void on_tx_edge(void *self, uint64_t when);
     static void on_rx_sample(void *self, uint64_t when);
@@ -99,12 +103,10 @@ private:
     unsigned tx_next_ = 0; // next bit boundary of the frame: 1..data bits+2
 
     bool rx_busy_ = false;
+    bool rx_started_ = false; // the start bit read 0
     uint64_t rx_start_ = 0;
     double rx_bit_ = 0;
-    unsigned rx_index_ = 0;
-    uint16_t rx_word_ = 0;
-    bool line_ = false, line_prev_ = false;
-    uint64_t line_changed_ = 0;
+    LineHistory line_; // RC6 since the word began
 };
 
 } // namespace pic18

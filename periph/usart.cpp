@@ -198,25 +198,18 @@ void Usart::drive_tx(bool level) {
 
 // ---- Receiver ----
 
-// The level of RC7 before `cycle`: a change at the sampling cycle itself is
-// not seen, whichever of the two events fires first.
-bool Usart::line_before(uint64_t cycle) const { return line_changed_ >= cycle ? line_prev_ : line_; }
-
 void Usart::on_rx_line(uint64_t cycle, bool level) {
-    if (cycle != line_changed_) {
-        line_prev_ = line_;
-        line_changed_ = cycle;
-    }
-    line_ = level;
+    if (!rx_busy_)
+        line_.forget_before(cycle);
+    line_.change(cycle, level);
     if (level || rx_busy_ || !receiving())
         return;
     rx_busy_ = true;
+    rx_started_ = false;
     rx_start_ = cycle;
     rx_tick_q_ = (bus_.bit(sfr::TXSTA, b::TXSTA::BRGH) ? 1u : 4u) * (bus_.get(sfr::SPBRG) + 1u);
     rx_data_bits_ = bus_.bit(sfr::RCSTA, b::RCSTA::RX9) ? 9 : 8;
-    rx_bit_ = rx_sample_ = rx_ones_ = 0;
-    rsr_ = 0;
-    core_.schedule(sample_, sample_cycle(0, 0));
+    core_.schedule(sample_, sample_cycle(0, 2));
 }
 
 // Samples fall on the x16 clock: Fosc clocks counted from the start edge,
@@ -226,48 +219,47 @@ uint64_t Usart::sample_cycle(unsigned bit, unsigned sample) const {
     return rx_start_ + (q + 3) / 4;
 }
 
-void Usart::on_sample(void *self, uint64_t when) {
-    auto *u = static_cast<Usart *>(self);
-    u->rx_ones_ += u->line_before(when) ? 1 : 0;
-    if (++u->rx_sample_ < 3) {
-        u->core_.schedule(u->sample_, u->sample_cycle(u->rx_bit_, u->rx_sample_));
-        return;
-    }
-    bool value = u->rx_ones_ >= 2;
-    u->rx_sample_ = u->rx_ones_ = 0;
-    u->take_bit(value);
+// The majority of a bit's three samples, read from the line's history.
+bool Usart::bit_value(unsigned bit) const {
+    unsigned ones = 0;
+    for (unsigned sample = 0; sample < 3; ++sample)
+        ones += line_.before(sample_cycle(bit, sample)) ? 1 : 0;
+    return ones >= 2;
 }
 
-void Usart::take_bit(bool value) {
-    if (rx_bit_ == 0 && value) { // a glitch, not a start bit
-        rx_busy_ = false;
-        return;
+// Two events a frame, at the last sample of the start bit (which may turn
+// out a glitch) and of the stop bit; the data bits are read at the second.
+void Usart::on_sample(void *self, uint64_t) {
+    auto *u = static_cast<Usart *>(self);
+    if (u->rx_started_) {
+        u->finish_frame();
+    } else if (u->bit_value(0)) {
+        u->rx_busy_ = false;
+    } else {
+        u->rx_started_ = true;
+        u->core_.schedule(u->sample_, u->sample_cycle(u->rx_data_bits_ + 1, 2));
     }
-    if (rx_bit_ > rx_data_bits_) {
-        finish_frame(value);
-        return;
-    }
-    if (rx_bit_ > 0 && value)
-        rsr_ |= static_cast<uint16_t>(1u << (rx_bit_ - 1));
-    ++rx_bit_;
-    core_.schedule(sample_, sample_cycle(rx_bit_, 0));
 }
 
 // After the stop bit: RSR -> FIFO, or an overrun if both places are taken.
 // With ADDEN in 9-bit mode only words with bit 8 set (addresses) are kept.
-void Usart::finish_frame(bool stop) {
+void Usart::finish_frame() {
     rx_busy_ = false;
+    uint16_t rsr = 0;
+    for (unsigned bit = 1; bit <= rx_data_bits_; ++bit)
+        rsr = static_cast<uint16_t>(rsr | (bit_value(bit) ? 1u << (bit - 1) : 0u));
+    bool stop = bit_value(rx_data_bits_ + 1);
     if (!stop)
         ++stats_.framing_errors;
     bool nine = rx_data_bits_ == 9;
-    if (nine && bus_.bit(sfr::RCSTA, b::RCSTA::ADDEN) && !(rsr_ & 0x100))
+    if (nine && bus_.bit(sfr::RCSTA, b::RCSTA::ADDEN) && !(rsr & 0x100))
         return;
     if (fifo_.size() == kFifoDepth) {
         bus_.set_bit(sfr::RCSTA, b::RCSTA::OERR, true);
         ++stats_.overruns;
         return;
     }
-    fifo_.push_back(Word{rsr_, !stop});
+    fifo_.push_back(Word{rsr, !stop});
     ++stats_.received;
     show_fifo_head();
     set_status(Irq::RC, true);

@@ -14,10 +14,12 @@
 // three samples at the 7th, 8th and 9th sixteenth of the bit; after the stop
 // bit the word enters a two-deep FIFO (RCREG) with its FERR and RX9D, or,
 // if the FIFO is full, sets OERR, which stops reception until CREN is
-// cleared.  Nothing ticks: every bit is an event.
+// cleared.  Nothing ticks: a frame sent is an event a bit, a frame received
+// two events, the samples read from RC7's history.
 #pragma once
 
 #include "kernel/core.h"
+#include "kernel/line_history.h"
 #include "kernel/pin.h"
 #include "kernel/sfr_bus.h"
 #include "periph/interrupts.h"
@@ -80,10 +82,9 @@ private:
 
     // Receiver.
     void on_rx_line(uint64_t cycle, bool level);
-    bool line_before(uint64_t cycle) const;
     uint64_t sample_cycle(unsigned bit, unsigned sample) const;
-    void take_bit(bool value);
-    void finish_frame(bool stop);
+    bool bit_value(unsigned bit) const;
+    void finish_frame();
     void show_fifo_head();
     void reset_receiver();
     static void on_sample(void *self, uint64_t when);
@@ -106,12 +107,11 @@ private:
     bool tx_level_ = true; // the line idles high
 
     bool rx_busy_ = false;
-    uint64_t rx_start_ = 0;  // cycle of the start bit's falling edge
-    uint64_t rx_tick_q_ = 0; // one sixteenth of a bit, in Fosc clocks
-    unsigned rx_bit_ = 0, rx_sample_ = 0, rx_ones_ = 0, rx_data_bits_ = 0;
-    uint16_t rsr_ = 0;
-    bool line_ = false, line_prev_ = false;
-    uint64_t line_changed_ = 0;
+    bool rx_started_ = false; // the start bit read 0
+    uint64_t rx_start_ = 0;   // cycle of the start bit's falling edge
+    uint64_t rx_tick_q_ = 0;  // one sixteenth of a bit, in Fosc clocks
+    unsigned rx_data_bits_ = 0;
+    LineHistory line_; // RC7 since the frame began
     std::deque<Word> fifo_;
 
     UsartStats stats_;
