@@ -46,7 +46,9 @@ Field field_at(int pos, bool extended, int header) {
 
 std::vector<bool> header_and_data_bits(const Frame &f) {
     validate(f);
-    std::vector<bool> v{false}; // SOF
+    std::vector<bool> v;
+    v.reserve(kExtHeaderBits + 64 + 15); // and the CRC frame_bits appends
+    v.push_back(false);                  // SOF
     if (f.extended) {
         put(v, f.id >> 18, 11);
         v.push_back(true); // SRR
@@ -74,6 +76,7 @@ std::vector<Bit> frame_bits(const Frame &f) {
     put(raw, crc15(raw), 15);
 
     std::vector<Bit> out;
+    out.reserve(raw.size() + raw.size() / 4 + 10); // at most a stuff bit per 4, then delimiters, ACK, EOF
     int run = 0;
     bool last = true;
     for (int pos = 0; pos < static_cast<int>(raw.size()); ++pos) {
