@@ -6,8 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Optimised for speed by default (-O3 with link-time optimisation: the hot
 # paths cross the kernel, peripheral and MCU libraries), which the README's
-# speed table is measured with.  -DCMAKE_BUILD_TYPE=RelWithDebInfo for
-# profiling with line numbers; -DPIC18SIM_LTO=OFF for quicker relinks.
+# speed table is measured with, and profile-guided (cmake/Pgo.cmake).
+# -DCMAKE_BUILD_TYPE=RelWithDebInfo for profiling with line numbers;
+# -DPIC18SIM_LTO=OFF -DPIC18SIM_PGO=OFF for quicker builds and relinks.
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -35,6 +36,8 @@ enable_testing()
 add_subdirectory(toolchain/gen)
 # LLVM pass plugin, cost tables, firmware runtime stub, pic18-cc, pic18_add_firmware().
 add_subdirectory(toolchain)
+# Profile-guided optimisation of what follows.
+include(${PROJECT_SOURCE_DIR}/cmake/Pgo.cmake)
 # The MCU model: kernel, peripherals, the chip, inputs and outputs.
 add_subdirectory(kernel)
 add_subdirectory(periph)
@@ -54,3 +57,4 @@ add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(pc)
 add_subdirectory(bench)
+pgo_use_profile()
