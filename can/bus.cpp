@@ -316,12 +316,15 @@ bool Bus::flipped(int node, uint64_t t) const {
 
 // --- idle ---
 
+// Nothing on the bus but recessive bits, and nothing a node does with them
+// needs a callback or a choice: idle, bus-off or integrating nodes, and
+// nodes counting the intermission or suspend field after a frame.
 bool Bus::quiescent() const {
     if (stuck_ || !level_)
         return false;
     for (const Node &n : nodes_) {
         auto m = n.mode();
-        if (m != Node::Mode::Idle && m != Node::Mode::BusOff && m != Node::Mode::Integrating)
+        if (m == Node::Mode::Frame || m == Node::Mode::ErrorFlag || m == Node::Mode::ErrorDelim)
             return false;
         if (!n.drive())
             return false;
@@ -330,16 +333,21 @@ bool Bus::quiescent() const {
 }
 
 // The first instant at which an idle bus has something to do: a node's
-// request, the end of a bus-off or an integration, a fault starting or ending.
+// request (from the sample that ends its intermission or suspend field, if
+// it is in one), the end of a bus-off or an integration, a fault starting
+// or ending.
 uint64_t Bus::quiet_until() const {
     uint64_t t = next_change_after(engine_);
     for (const Node &n : nodes_) {
         uint64_t s0 = n.sampled() ? n.cell_start() + n.bit_ns() + (n.sample_time() - n.cell_start()) : n.sample_time();
-        if (uint64_t need = n.recessive_needed())
+        if (uint64_t need = n.recessive_needed()) {
             t = std::min(t, s0 + (need - 1) * n.bit_ns());
-        else if (n.wants())
-            t = std::min(t,
-                         n.wake_at() <= s0 ? s0 : s0 + (n.wake_at() - s0 + n.bit_ns() - 1) / n.bit_ns() * n.bit_ns());
+        } else if (n.wants()) {
+            uint64_t left = n.space_left();
+            uint64_t idle = left ? s0 + (left - 1) * n.bit_ns() : s0;
+            t = std::min(
+                t, n.wake_at() <= idle ? idle : idle + (n.wake_at() - idle + n.bit_ns() - 1) / n.bit_ns() * n.bit_ns());
+        }
     }
     return t;
 }

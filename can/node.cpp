@@ -394,6 +394,40 @@ uint64_t Node::recessive_needed() const {
     return 0;
 }
 
+uint64_t Node::space_left() const {
+    bool suspends = role_tx_ && ec_.passive();
+    if (mode_ == Mode::Intermission)
+        return static_cast<uint64_t>(kIntermissionBits - space_bits_ + (suspends ? kSuspendBits : 0));
+    if (mode_ == Mode::Suspend)
+        return static_cast<uint64_t>(kSuspendBits - space_bits_);
+    return 0;
+}
+
+// k recessive samples of the intermission and the suspend field, as
+// end_of_frame_space() takes them one by one; the caller knows that the node
+// has nothing to start at the sample that makes it idle.
+void Node::pass_space(uint64_t k) {
+    if (mode_ == Mode::Intermission) {
+        auto left = static_cast<uint64_t>(kIntermissionBits - space_bits_);
+        if (k < left) {
+            space_bits_ += static_cast<int>(k);
+            return;
+        }
+        k -= left;
+        space_bits_ = 0;
+        mode_ = role_tx_ && ec_.passive() ? Mode::Suspend : Mode::Idle;
+    }
+    if (mode_ == Mode::Suspend) {
+        auto left = static_cast<uint64_t>(kSuspendBits - space_bits_);
+        if (k < left) {
+            space_bits_ += static_cast<int>(k);
+            return;
+        }
+        space_bits_ = 0;
+        mode_ = Mode::Idle;
+    }
+}
+
 void Node::skip_idle_until(uint64_t t) {
     if (sampled_)
         begin_cell();
@@ -407,6 +441,8 @@ void Node::skip_idle_until(uint64_t t) {
         recessive_run_ = static_cast<int>(total % kIdleRun);
     } else if (mode_ == Mode::Integrating) {
         recessive_run_ += static_cast<int>(k);
+    } else {
+        pass_space(k);
     }
 }
 

@@ -95,6 +95,10 @@ public:
     // Recessive samples still needed to leave bus-off or integration, 0 if
     // the node is in neither.
     uint64_t recessive_needed() const;
+    // Samples left in the intermission and, for an error-passive node that
+    // transmitted, the suspend field: the last makes the node idle.  0 in
+    // any other mode.
+    uint64_t space_left() const;
     // Samples strictly before `t` pass with the bus idle (recessive).
     void skip_idle_until(uint64_t t);
 
@@ -119,6 +123,7 @@ private:
     void delimiter_bit(bool level, NodeHost &host);
     void end_of_frame_space(NodeHost &host);
     void bus_off_bit(bool level, NodeHost &host);
+    void pass_space(uint64_t k);
     void count_severe(NodeHost &host);
 
     int id_;

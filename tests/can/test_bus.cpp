@@ -462,6 +462,58 @@ TEST(CanBus, LatencyFigureAndNextEvent) {
     EXPECT_EQ(b.received.size(), 1u);
 }
 
+// After a frame at once the intermission is counted without the engine:
+// the next instant the bus has work is the sample that ends the
+// transmitter's intermission (SOF at 1 us, the last EOF bit's cell at 1 us
+// + (length - 1) bits, three intermission bits after it, sampled at 70 %),
+// where it asks its controller for another frame.  No other sample of the
+// intermission is an event.
+TEST(CanBus, TheIntermissionAfterAFrameAtOnceIsOneEvent) {
+    Bus bus(1000);
+    TestNode a, b, c;
+    bus.attach(a, NodeConfig{1000, 700});
+    bus.attach(b, NodeConfig{1000, 875});
+    bus.attach(c, NodeConfig{1000, 700});
+    send(bus, 0, a, frame(0x1, {0x5A}), 0);
+    auto len = static_cast<uint64_t>(frame_length_bits(frame(0x1, {0x5A})));
+    bus.advance_to(1000 + len * 1000);
+    ASSERT_EQ(a.transmitted.size(), 1u);
+    EXPECT_EQ(a.transmitted[0].first, 1000 + len * 1000);
+    uint64_t last_space_bit = 1000 + (len - 1 + 3) * 1000;
+    EXPECT_EQ(bus.next_event_time(), last_space_bit + 700);
+    bus.advance_to(last_space_bit + 700);
+    EXPECT_EQ(bus.next_event_time(), kForever);
+}
+
+// A second node asks to send at instants from the frame's last bits to
+// past the intermission, in 250 ns steps, the bus advanced as a System
+// does (to the request, then on): the second frame starts where the bit
+// engine starts it, and both are computed at once.
+TEST(CanBus, ARequestDuringTheIntermissionStartsAsBitByBit) {
+    auto len = static_cast<uint64_t>(frame_length_bits(frame(0x1, {0x5A})));
+    for (uint64_t at = 1000 + (len - 2) * 1000; at < 1000 + (len + 5) * 1000; at += 250) {
+        std::vector<std::string> logs[2];
+        for (bool fast : {false, true}) {
+            Bus bus(1000);
+            bus.set_fast_path(fast);
+            TestNode n[3];
+            const unsigned sample[3] = {700, 875, 700};
+            for (int i = 0; i < 3; ++i)
+                bus.attach(n[i], NodeConfig{1000, sample[i]});
+            send(bus, 0, n[0], frame(0x1, {0x5A}), 0);
+            bus.advance_to(at);
+            send(bus, 1, n[1], frame(0x2, {0xA5}), at);
+            bus.advance_to(1000000);
+            for (int i = 0; i < 3; ++i)
+                for (auto &e : n[i].log)
+                    logs[fast].push_back(std::to_string(i) + " " + e);
+            EXPECT_EQ(n[1].transmitted.size(), 1u) << at;
+            EXPECT_EQ(bus.stats().frames_at_once, fast ? 2u : 0u) << at;
+        }
+        EXPECT_EQ(logs[0], logs[1]) << at;
+    }
+}
+
 // Retiming keeps the node's grid of 1 us cells: the new timing starts with
 // the cell at 3000 ns, the first at or after 2500.  A request at 3750 ns is
 // then past that cell's sample point (3700, 70 %), so it is taken at 4700
