@@ -12,7 +12,9 @@ void validate(const Frame &f) {
         throw std::invalid_argument("CAN DLC above 8");
 }
 
-uint16_t crc15(const std::vector<bool> &bits) {
+namespace {
+
+template <class Bits> uint16_t crc_of(const Bits &bits) {
     uint16_t crc = 0;
     for (bool b : bits) {
         bool next = b ^ ((crc >> 14) & 1);
@@ -23,32 +25,17 @@ uint16_t crc15(const std::vector<bool> &bits) {
     return crc;
 }
 
-namespace {
-
-void put(std::vector<bool> &v, uint32_t value, int width) {
+template <class Bits> void put(Bits &v, uint32_t value, int width) {
     for (int i = width - 1; i >= 0; --i)
         v.push_back((value >> i) & 1);
 }
 
 int data_bytes(const Frame &f) { return f.remote ? 0 : f.dlc; }
 
-// The tag of each unstuffed bit up to the end of the CRC sequence.
-Field field_at(int pos, bool extended, int header) {
-    if (pos == 0)
-        return Field::Sof;
-    int arbitration_end = extended ? 33 : 14; // exclusive: ext RTR is bit 32, IDE is bit 13
-    if (pos < arbitration_end)
-        return Field::Arbitration;
-    return pos < header ? Field::Control : Field::Data;
-}
-
-} // namespace
-
-std::vector<bool> header_and_data_bits(const Frame &f) {
+// SOF, arbitration, control and data fields into `v`.
+template <class Bits> void put_header_and_data(const Frame &f, Bits &v) {
     validate(f);
-    std::vector<bool> v;
-    v.reserve(kExtHeaderBits + 64 + 15); // and the CRC frame_bits appends
-    v.push_back(false);                  // SOF
+    v.push_back(false); // SOF
     if (f.extended) {
         put(v, f.id >> 18, 11);
         v.push_back(true); // SRR
@@ -66,20 +53,55 @@ std::vector<bool> header_and_data_bits(const Frame &f) {
     put(v, f.dlc, 4);
     for (int i = 0; i < data_bytes(f); ++i)
         put(v, f.data[i], 8);
+}
+
+// The unstuffed bits up to the end of the CRC, in place: frame_bits runs
+// once for every frame sent.
+class RawBits {
+public:
+    void push_back(bool b) { bits_[size_++] = b; }
+    const bool *begin() const { return bits_.data(); }
+    const bool *end() const { return bits_.data() + size_; }
+    int size() const { return size_; }
+    bool operator[](int i) const { return bits_[static_cast<std::size_t>(i)]; }
+
+private:
+    std::array<bool, kExtHeaderBits + 64 + 15> bits_{};
+    int size_ = 0;
+};
+
+// The tag of each unstuffed bit up to the end of the CRC sequence.
+Field field_at(int pos, bool extended, int header) {
+    if (pos == 0)
+        return Field::Sof;
+    int arbitration_end = extended ? 33 : 14; // exclusive: ext RTR is bit 32, IDE is bit 13
+    if (pos < arbitration_end)
+        return Field::Arbitration;
+    return pos < header ? Field::Control : Field::Data;
+}
+
+} // namespace
+
+uint16_t crc15(const std::vector<bool> &bits) { return crc_of(bits); }
+
+std::vector<bool> header_and_data_bits(const Frame &f) {
+    std::vector<bool> v;
+    put_header_and_data(f, v);
     return v;
 }
 
 std::vector<Bit> frame_bits(const Frame &f) {
-    std::vector<bool> raw = header_and_data_bits(f);
+    RawBits raw;
+    put_header_and_data(f, raw);
     int header = f.extended ? kExtHeaderBits : kStdHeaderBits;
-    int data_end = static_cast<int>(raw.size());
-    put(raw, crc15(raw), 15);
+    int data_end = raw.size();
+    put(raw, crc_of(raw), 15);
 
     std::vector<Bit> out;
-    out.reserve(raw.size() + raw.size() / 4 + 10); // at most a stuff bit per 4, then delimiters, ACK, EOF
+    out.reserve(static_cast<std::size_t>(raw.size() + raw.size() / 4 + 10)); // stuff bits, delimiters, ACK, EOF
     int run = 0;
     bool last = true;
-    for (int pos = 0; pos < static_cast<int>(raw.size()); ++pos) {
+    for (int pos = 0; pos < raw.size(); ++pos) {
         Field field = pos >= data_end ? Field::Crc : field_at(pos, f.extended, header);
         bool b = raw[pos];
         run = (b == last) ? run + 1 : 1;
