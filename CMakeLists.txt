@@ -22,9 +22,13 @@ if(PIC18SIM_LTO)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 # GCC 12 at -O3 warns about std::string's own inlined code when a literal is
-# appended (GCC bugs 105329, 105651): false positives, fixed in GCC 13.
+# appended (GCC bugs 105329, 105651): false positives, fixed in GCC 13.  The
+# profile's inlining brings out their -Wstringop-overflow form as well.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict> $<$<COMPILE_LANGUAGE:CXX>:-Wno-stringop-overread>)
+  set(gcc12_false_warnings -Wno-restrict -Wno-stringop-overread -Wno-stringop-overflow)
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:${gcc12_false_warnings}>")
+  # Link-time optimisation inlines again, and warns again.
+  add_link_options("$<$<LINK_LANGUAGE:CXX>:${gcc12_false_warnings}>")
 endif()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -8,8 +8,8 @@
 #
 # The profile is made once per build directory.  It goes stale as sources
 # change, which costs speed, never correctness: a function whose code changed
-# is compiled as if it had no profile.  Delete pgo/ in the build directory to
-# train again; -DPIC18SIM_PGO=OFF to build without.
+# is compiled as if it had no profile.  To train again, delete pgo/ in the
+# build directory and run cmake again; -DPIC18SIM_PGO=OFF to build without.
 #
 # Included after the firmware toolchain, so that the compile flags reach the
 # simulator only; pgo_use_profile() after every target is defined makes the
