@@ -79,6 +79,7 @@ void Bus::add_fault(const Fault &f) {
                    [&](const Babble &x) {
                        check_node(x.node);
                        validate(x.frame);
+                       babbles_ = true;
                        nodes_[x.node].request(x.from);
                    },
                    [&](const StuckDominant &x) {
@@ -438,6 +439,8 @@ void Bus::settle_frame(int w, uint64_t sof, const std::vector<size_t> &lost_at) 
         if (i != w)
             nodes_[i].succeed_reception(sof + (len - 1) * bit_ns_, f, *this);
     nodes_[w].succeed_transmission(sof + len * bit_ns_, *this);
+    if (!babbles_ && !nodes_[w].controller()->more_to_send())
+        nodes_[w].nothing_more();
     engine_ = sof + (len - 1) * bit_ns_ + 1;
     ++stats_.frames_at_once;
 }

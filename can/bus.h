@@ -115,7 +115,8 @@ private:
     bool stuck_ = false;
     bool level_ = true;
     bool fast_ = true;
-    bool flips_ = false; // a bit-flip fault was added
+    bool flips_ = false;   // a bit-flip fault was added
+    bool babbles_ = false; // a babble fault was added: a node may send what its controller does not
     uint64_t min_bit_ns_;
     // The idle bus between windows: quiescent() and quiet_until() as last
     // found, kept until something changes the nodes (touch), and the idle

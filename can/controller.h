@@ -33,6 +33,11 @@ public:
     // as of `now` (in lock-step the MCU may have run past it).  The same frame
     // is offered again after a lost arbitration or an error.
     virtual std::optional<Frame> next_frame(uint64_t now) = 0;
+    // Asked when the frame it offered is on the bus, won: whether the
+    // controller may have another to send after it (true if unsure).  One
+    // with nothing more is not asked again at the intermission's end; a
+    // request made later comes through Bus::frame_ready as any other.
+    virtual bool more_to_send() const { return true; }
     virtual void on_arbitration_lost(uint64_t /*when*/) {}
     virtual void on_error(uint64_t /*when*/, ErrorType /*type*/, bool /*transmitting*/) {}
     virtual void on_transmitted(uint64_t /*when*/, const Frame &) {}

@@ -84,6 +84,9 @@ public:
     bool silent() const { return ctl_->silent(cell_start_); }
     void request(uint64_t t);
     bool wants_at(uint64_t t) const { return wants_ && wake_at_ <= t; }
+    // The controller has nothing to send after the frame on the bus: no
+    // request is pending unless one for later was announced.
+    void nothing_more() { wants_ = wants_ && !later_.empty(); }
     bool wants() const { return wants_; }
     uint64_t wake_at() const { return wake_at_; }
 

@@ -333,6 +333,14 @@ std::optional<can::Frame> CanModule::next_frame(uint64_t now) {
     return tx_[in_flight_].frame;
 }
 
+// Another buffer requested, whatever its time: the one on the bus is not counted.
+bool CanModule::more_to_send() const {
+    for (int i = 0; i < 3; ++i)
+        if (tx_[i].pending && i != in_flight_)
+            return true;
+    return false;
+}
+
 // An abort takes effect at once for a buffer not on the bus; a frame on the
 // bus finishes its attempt, and only a failed attempt is then aborted.
 void CanModule::abort(int i) {

@@ -65,6 +65,7 @@ public:
 
     // can::Controller
     std::optional<can::Frame> next_frame(uint64_t now) override;
+    bool more_to_send() const override;
     void on_arbitration_lost(uint64_t when) override;
     void on_error(uint64_t when, can::ErrorType type, bool transmitting) override;
     void on_transmitted(uint64_t when, const can::Frame &f) override;

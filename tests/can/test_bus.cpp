@@ -462,27 +462,36 @@ TEST(CanBus, LatencyFigureAndNextEvent) {
     EXPECT_EQ(b.received.size(), 1u);
 }
 
-// After a frame at once the intermission is counted without the engine:
-// the next instant the bus has work is the sample that ends the
-// transmitter's intermission (SOF at 1 us, the last EOF bit's cell at 1 us
-// + (length - 1) bits, three intermission bits after it, sampled at 70 %),
-// where it asks its controller for another frame.  No other sample of the
-// intermission is an event.
-TEST(CanBus, TheIntermissionAfterAFrameAtOnceIsOneEvent) {
-    Bus bus(1000);
-    TestNode a, b, c;
-    bus.attach(a, NodeConfig{1000, 700});
-    bus.attach(b, NodeConfig{1000, 875});
-    bus.attach(c, NodeConfig{1000, 700});
-    send(bus, 0, a, frame(0x1, {0x5A}), 0);
+// After a frame at once the intermission is counted without the engine.
+// SOF at 1 us; the last EOF bit's cell at 1 us + (length - 1) bits, then
+// three intermission bits, sampled at 70 %.  A transmitter with nothing more
+// to send leaves the bus nothing to do after its success; one with a second
+// frame queued asks for it at the sample that ends its intermission, the
+// bus's only event there, and sends it from the next cell.
+TEST(CanBus, TheIntermissionAfterAFrameAtOnceIsAtMostOneEvent) {
     auto len = static_cast<uint64_t>(frame_length_bits(frame(0x1, {0x5A})));
-    bus.advance_to(1000 + len * 1000);
-    ASSERT_EQ(a.transmitted.size(), 1u);
-    EXPECT_EQ(a.transmitted[0].first, 1000 + len * 1000);
     uint64_t last_space_bit = 1000 + (len - 1 + 3) * 1000;
-    EXPECT_EQ(bus.next_event_time(), last_space_bit + 700);
-    bus.advance_to(last_space_bit + 700);
-    EXPECT_EQ(bus.next_event_time(), kForever);
+    for (int frames : {1, 2}) {
+        Bus bus(1000);
+        TestNode a, b, c;
+        bus.attach(a, NodeConfig{1000, 700});
+        bus.attach(b, NodeConfig{1000, 875});
+        bus.attach(c, NodeConfig{1000, 700});
+        for (int i = 0; i < frames; ++i)
+            send(bus, 0, a, frame(0x1, {0x5A}), 0);
+        bus.advance_to(1000 + len * 1000);
+        ASSERT_EQ(a.transmitted.size(), 1u);
+        EXPECT_EQ(a.transmitted[0].first, 1000 + len * 1000);
+        if (frames == 1) {
+            EXPECT_EQ(bus.next_event_time(), kForever);
+            continue;
+        }
+        EXPECT_EQ(bus.next_event_time(), last_space_bit + 700);
+        bus.advance_to(200000);
+        ASSERT_EQ(a.transmitted.size(), 2u);
+        EXPECT_EQ(a.transmitted[1].first, last_space_bit + 1000 + len * 1000);
+        EXPECT_EQ(bus.stats().frames_at_once, 2u);
+    }
 }
 
 // A second node asks to send at instants from the frame's last bits to

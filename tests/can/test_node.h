@@ -35,6 +35,7 @@ struct TestNode : Controller {
             return std::nullopt;
         return queue.front();
     }
+    bool more_to_send() const override { return queue.size() > 1; }
     void on_arbitration_lost(uint64_t t) override {
         lost.push_back(t);
         note(t, "lost");
