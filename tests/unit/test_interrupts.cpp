@@ -138,6 +138,41 @@ TEST_F(Priority, LowWaitsForHigh) {
     EXPECT_EQ(m.irq().stats(Vector::Low).worst_latency, 8u);
 }
 
+// The high ISR clears TMR0IF and the pending low TMR1IF; 2 Tcy later TMR2
+// (also low) raises its flag.  The low ISR clears TMR2IF.
+void clear_then_raise_high_isr() {
+    note("H");
+    g_mcu->bus().write(sfr::INTCON, g_mcu->bus().get(sfr::INTCON) & ~(1u << b::INTCON::TMR0IF));
+    g_mcu->bus().write(sfr::PIR1, g_mcu->bus().get(sfr::PIR1) & ~(1u << b::PIR1::TMR1IF));
+    spend(2);
+    g_mcu->irq().raise(Irq::TMR2);
+    spend(8);
+    sync_point();
+}
+
+void clear_tmr2_low_isr() {
+    note("L");
+    g_mcu->bus().write(sfr::PIR1, g_mcu->bus().get(sfr::PIR1) & ~(1u << b::PIR1::TMR2IF));
+    spend(4);
+}
+
+// TMR0 (high) and TMR1 (low) raised at 100: the high ISR at 103 clears both
+// flags, TMR2 raises at 105, RETFIE at 113, the low ISR at 116.  The low
+// vector's request dates from 105, TMR2's own: TMR1's, from 100, ended when
+// its flag was cleared.  A latency of 11, not 16.
+TEST_F(Priority, ARequestAfterAClearedOneDatesFromItsOwnFlag) {
+    m.irq().set_isr(Vector::High, &clear_then_raise_high_isr);
+    m.irq().set_isr(Vector::Low, &clear_tmr2_low_isr);
+    write_at(m, 1, sfr::PIE1, 1u << b::PIE1::TMR1IE | 1u << b::PIE1::TMR2IE);
+    m.run_until(100);
+    m.irq().raise(Irq::TMR0);
+    m.irq().raise(Irq::TMR1);
+    m.run_until(200);
+    EXPECT_EQ(g_log, "H@103 L@116 ");
+    EXPECT_EQ(m.irq().stats(Vector::Low).count, 1u);
+    EXPECT_EQ(m.irq().stats(Vector::Low).worst_latency, 11u);
+}
+
 // INT0 has no priority bit: with IPEN it is always a high-priority source,
 // so it vectors with GIEL clear (the low vector masked).
 void int0_isr() {
