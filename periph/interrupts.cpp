@@ -83,7 +83,6 @@ bool InterruptController::flag(Irq source) const {
 }
 
 void InterruptController::raise(Irq source) {
-    flush();
     const Source &s = kSources[static_cast<std::size_t>(source)];
     ++raised_[static_cast<std::size_t>(source)];
     // A disabled source's flag is a status the firmware may ignore (decisions T4).
@@ -96,25 +95,10 @@ void InterruptController::raise(Irq source) {
 void InterruptController::clear(Irq source) {
     const Source &s = kSources[static_cast<std::size_t>(source)];
     bus_.set_bit(s.flag_reg, s.flag_bit, false);
-    evaluate(groups_of(s.flag_reg) | std::exchange(stale_, 0));
+    evaluate(groups_of(s.flag_reg));
 }
 
-// An ISR clearing its flag: the refresh waits (stale_).  Anything else may
-// start a request, whose time must not be taken for an older one's: what
-// waits is refreshed first.
-void InterruptController::write_control(uint16_t addr, uint8_t old_value, uint8_t new_value) {
-    if (flags_only_[addr - SfrBus::kBase] && !(new_value & ~old_value)) {
-        stale_ |= groups_of(addr);
-        return;
-    }
-    flush();
-    evaluate(groups_of(addr));
-}
-
-void InterruptController::flush() {
-    if (stale_)
-        evaluate(std::exchange(stale_, 0));
-}
+void InterruptController::write_control(uint16_t addr, uint8_t, uint8_t) { evaluate(groups_of(addr)); }
 
 // Sources sharing flag, enable and priority registers are handled as bit
 // masks; every such set of registers keeps the enable and priority bit of a
@@ -151,12 +135,6 @@ void InterruptController::build_groups() {
         if (groups_[g].peripheral)
             peripheral_groups_ |= bit;
     }
-    for (const Group &g : groups_)
-        flags_only_[g.flag_reg - SfrBus::kBase] = true;
-    for (const Group &g : groups_)
-        for (uint16_t reg : {g.enable_reg, g.priority_reg})
-            if (reg)
-                flags_only_[reg - SfrBus::kBase] = false;
 }
 
 namespace {
@@ -216,7 +194,6 @@ void InterruptController::evaluate(uint8_t changed) {
 }
 
 bool InterruptController::poll() {
-    flush();
     for (Vector v : {Vector::High, Vector::Low}) {
         if (wanted_[static_cast<int>(v)]) {
             service(v);
@@ -263,10 +240,7 @@ void InterruptController::service(Vector v) {
     pk.max_cycles = std::max(pk.max_cycles, took);
     pk.worst_latency = std::max(pk.worst_latency, latency);
     bus_.set_bit(sfr::INTCON, gie_bit, true);
-    // GIE changes no request, only whether one vectors: the flags the ISR
-    // cleared are refreshed with it.  Other changes came through raise or a
-    // write, which refreshed them.
-    evaluate(std::exchange(stale_, 0));
+    evaluate(0); // GIE alone: what the ISR changed came through raise, clear or a write
 }
 
 } // namespace pic18

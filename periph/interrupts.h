@@ -90,15 +90,9 @@ public:
     bool poll() override;
     // A source has its flag and its enable bit set, whatever GIE/GIEH,
     // PEIE/GIEL and the priorities say: what wakes the part from Sleep.
-    bool requested() {
-        flush();
-        return requested_[0] || requested_[1];
-    }
+    bool requested() const { return requested_[0] || requested_[1]; }
     // The next poll would vector.
-    bool wanted() {
-        flush();
-        return wanted_[0] || wanted_[1];
-    }
+    bool wanted() const { return wanted_[0] || wanted_[1]; }
 
     const IsrStats &stats(Vector v) const { return stats_[static_cast<int>(v)]; }
     // The peaks since the last call, which starts the next interval.
@@ -127,13 +121,6 @@ private:
     uint8_t peripheral_groups_ = 0;
     // By SFR (address - SfrBus::kBase): the groups reading it, as a bit mask.
     std::array<uint8_t, 256> groups_of_{};
-    // By SFR: it holds flags and nothing else a group reads (PIR1..PIR3).
-    std::array<bool, 256> flags_only_{};
-    // Groups whose flags firmware writes only cleared since their refresh:
-    // a clear can end a request but start none, so the refresh waits for
-    // the next change that could start one, or the next look at the
-    // requests (flush), and is then the same.
-    uint8_t stale_ = 0;
     void build_groups();
     void refresh_group(std::size_t g);
     void refresh(uint8_t changed);
@@ -141,7 +128,6 @@ private:
 
     void write_control(uint16_t addr, uint8_t old_value, uint8_t new_value);
     void evaluate(uint8_t changed);
-    void flush();
     void service(Vector v);
 
     Core &core_;
