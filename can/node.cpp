@@ -125,13 +125,7 @@ void Node::sample(bool level, NodeHost &host) {
 // suspend-transmission field (8 bits), then idle.  A dominant bit in any of
 // them is taken as SOF (overload frames are not modelled).
 void Node::end_of_frame_space(NodeHost &host) {
-    if (mode_ == Mode::Intermission && ++space_bits_ == kIntermissionBits) {
-        space_bits_ = 0;
-        mode_ = role_tx_ && ec_.passive() ? Mode::Suspend : Mode::Idle;
-    } else if (mode_ == Mode::Suspend && ++space_bits_ == kSuspendBits) {
-        space_bits_ = 0;
-        mode_ = Mode::Idle;
-    }
+    count_space_bit();
     if (mode_ == Mode::Idle)
         try_start(host);
 }
@@ -394,38 +388,25 @@ uint64_t Node::recessive_needed() const {
     return 0;
 }
 
-uint64_t Node::space_left() const {
-    bool suspends = role_tx_ && ec_.passive();
-    if (mode_ == Mode::Intermission)
-        return static_cast<uint64_t>(kIntermissionBits - space_bits_ + (suspends ? kSuspendBits : 0));
-    if (mode_ == Mode::Suspend)
-        return static_cast<uint64_t>(kSuspendBits - space_bits_);
-    return 0;
-}
+bool Node::suspends() const { return role_tx_ && ec_.passive(); }
 
-// k recessive samples of the intermission and the suspend field, as
-// end_of_frame_space() takes them one by one; the caller knows that the node
-// has nothing to start at the sample that makes it idle.
-void Node::pass_space(uint64_t k) {
-    if (mode_ == Mode::Intermission) {
-        auto left = static_cast<uint64_t>(kIntermissionBits - space_bits_);
-        if (k < left) {
-            space_bits_ += static_cast<int>(k);
-            return;
-        }
-        k -= left;
+// One recessive sample of the intermission or the suspend field.
+void Node::count_space_bit() {
+    if (mode_ == Mode::Intermission && ++space_bits_ == kIntermissionBits) {
         space_bits_ = 0;
-        mode_ = role_tx_ && ec_.passive() ? Mode::Suspend : Mode::Idle;
-    }
-    if (mode_ == Mode::Suspend) {
-        auto left = static_cast<uint64_t>(kSuspendBits - space_bits_);
-        if (k < left) {
-            space_bits_ += static_cast<int>(k);
-            return;
-        }
+        mode_ = suspends() ? Mode::Suspend : Mode::Idle;
+    } else if (mode_ == Mode::Suspend && ++space_bits_ == kSuspendBits) {
         space_bits_ = 0;
         mode_ = Mode::Idle;
     }
+}
+
+uint64_t Node::space_left() const {
+    if (mode_ == Mode::Intermission)
+        return static_cast<uint64_t>(kIntermissionBits - space_bits_ + (suspends() ? kSuspendBits : 0));
+    if (mode_ == Mode::Suspend)
+        return static_cast<uint64_t>(kSuspendBits - space_bits_);
+    return 0;
 }
 
 void Node::skip_idle_until(uint64_t t) {
@@ -442,7 +423,10 @@ void Node::skip_idle_until(uint64_t t) {
     } else if (mode_ == Mode::Integrating) {
         recessive_run_ += static_cast<int>(k);
     } else {
-        pass_space(k);
+        // At most 11 samples; the caller knows that the node has nothing to
+        // start at the one that makes it idle, as end_of_frame_space would.
+        for (uint64_t n = std::min(k, space_left()); n > 0; --n)
+            count_space_bit();
     }
 }
 

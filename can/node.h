@@ -126,7 +126,8 @@ private:
     void delimiter_bit(bool level, NodeHost &host);
     void end_of_frame_space(NodeHost &host);
     void bus_off_bit(bool level, NodeHost &host);
-    void pass_space(uint64_t k);
+    bool suspends() const;
+    void count_space_bit();
     void count_severe(NodeHost &host);
 
     int id_;

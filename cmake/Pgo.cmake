@@ -16,6 +16,10 @@
 # simulator's targets wait for the training.  Inside the training build
 # PIC18SIM_PGO_GENERATE names the directory the counts go to.
 
+# Without the profile (or inside the training build) the targets wait for nothing.
+function(pgo_use_profile)
+endfunction()
+
 set(PIC18SIM_PGO_GENERATE "" CACHE PATH "Internal: the instrumented training build writes its profile here")
 mark_as_advanced(PIC18SIM_PGO_GENERATE)
 
@@ -23,15 +27,11 @@ if(PIC18SIM_PGO_GENERATE)
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fprofile-generate=${PIC18SIM_PGO_GENERATE}>
                       $<$<COMPILE_LANGUAGE:CXX>:-fprofile-prefix-path=${CMAKE_BINARY_DIR}>)
   add_link_options(-fprofile-generate=${PIC18SIM_PGO_GENERATE})
-  function(pgo_use_profile)
-  endfunction()
   return()
 endif()
 
 option(PIC18SIM_PGO "Profile-guided optimisation from a training run of the benchmarks (GCC)" ON)
 if(NOT PIC18SIM_PGO)
-  function(pgo_use_profile)
-  endfunction()
   return()
 endif()
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
