@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace can {
 
@@ -21,7 +22,7 @@ uint64_t shortest_bit(uint64_t bus_bit, const std::vector<Node> &nodes) {
 }
 } // namespace
 
-Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns), min_bit_ns_(bit_ns) {
+Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns) {
     if (bit_ns == 0)
         throw std::invalid_argument("CAN bit time must be positive");
 }
@@ -34,7 +35,7 @@ int Bus::attach(Controller &c, NodeConfig config) {
     int id = static_cast<int>(nodes_.size());
     nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000, bit * config.sjw_permille / 1000);
     published_.emplace_back();
-    min_bit_ns_ = shortest_bit(bit_ns_, nodes_);
+    changed_.push_back(0);
     return id;
 }
 
@@ -42,10 +43,8 @@ void Bus::retime(int node, NodeTiming timing, uint64_t when) {
     if (timing.bit_ns == 0 || timing.sample_ns == 0 || timing.sample_ns >= timing.bit_ns ||
         timing.sjw_ns >= timing.bit_ns)
         throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
-    touch();
     // Not before what the engine has processed: a frame at once may have run ahead of now().
-    nodes_.at(node).retime(timing.bit_ns, timing.sample_ns, timing.sjw_ns, std::max({when, now_, engine_}));
-    min_bit_ns_ = shortest_bit(bit_ns_, nodes_);
+    own_node(node).retime(timing.bit_ns, timing.sample_ns, timing.sjw_ns, std::max({when, now_, engine_}));
 }
 
 NodeTiming Bus::timing(int node) const {
@@ -53,7 +52,7 @@ NodeTiming Bus::timing(int node) const {
     return {n.bit_ns(), n.sample_time() - n.cell_start(), n.sjw_ns()};
 }
 
-uint64_t Bus::min_frame_latency_ns() const { return kMinDeliveryBits * min_bit_ns_; }
+uint64_t Bus::min_frame_latency_ns() const { return kMinDeliveryBits * shortest_bit(bit_ns_, nodes_); }
 
 void Bus::add_fault(const Fault &f) {
     touch();
@@ -92,9 +91,30 @@ void Bus::add_fault(const Fault &f) {
     std::sort(changes_.begin(), changes_.end());
 }
 
-void Bus::frame_ready(int node, uint64_t when) {
-    touch();
-    nodes_.at(node).request(std::max(when, now_));
+void Bus::frame_ready(int node, uint64_t when) { own_node(node).request(std::max(when, now_)); }
+
+// MCUs on several host threads call retime and frame_ready inside one
+// lock-step window, while the bus stands still: each call changes only its
+// own node and marks it.  A node takes the idle skip pending for every node
+// before its first change; the bus gives the others theirs when it takes
+// the marks, before it next looks at the nodes.  As touch(), in two halves.
+Node &Bus::own_node(int node) {
+    Node &n = nodes_.at(node);
+    uint8_t &changed = changed_[static_cast<size_t>(node)];
+    if (skip_to_ && !changed)
+        n.skip_idle_until(skip_to_);
+    changed = 1;
+    return n;
+}
+
+void Bus::take_changes() {
+    if (std::find(changed_.begin(), changed_.end(), 1) == changed_.end())
+        return;
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (!std::exchange(changed_[i], 0) && skip_to_)
+            nodes_[i].skip_idle_until(skip_to_);
+    skip_to_ = 0;
+    quiet_ = Quiet::Unknown;
 }
 
 void Bus::report(Report r) {
@@ -138,6 +158,7 @@ bool Bus::first_delivery(uint64_t sof) {
 
 void Bus::advance_to(uint64_t t) {
     ++stats_.advances;
+    take_changes();
     if (t < now_)
         return;
     run(t);
@@ -145,7 +166,8 @@ void Bus::advance_to(uint64_t t) {
     now_ = t;
 }
 
-uint64_t Bus::next_event_time() const {
+uint64_t Bus::next_event_time() {
+    take_changes();
     uint64_t t = reports_.empty() ? kForever : reports_.top().when;
     if (quiet())
         return std::min(t, quiet_until_);
@@ -156,6 +178,7 @@ uint64_t Bus::next_event_time() const {
 
 void Bus::run(uint64_t limit) {
     for (;;) {
+        take_changes(); // a callback released below may have asked for a frame
         if (quiet()) {
             if (quiet_until_ > limit) {
                 if (limit != kForever)
@@ -195,6 +218,7 @@ void Bus::skip_idle(uint64_t t) {
 
 // The nodes are about to change: they take their pending skip first.
 void Bus::touch() {
+    take_changes();
     if (skip_to_)
         skip_idle(skip_to_);
     quiet_ = Quiet::Unknown;

@@ -46,6 +46,8 @@ public:
     void add_fault(const Fault &f);
     // The node has a frame to offer from `when` (>= now()).  The bus asks
     // next_frame() at each chance to send until it answers none.
+    // retime and frame_ready for different nodes may run on several threads
+    // at once, with nothing else of the bus but now(), timing() and counters().
     void frame_ready(int node, uint64_t when);
 
     // Runs the bus to `t` (an earlier t does nothing): every callback due by
@@ -53,7 +55,7 @@ public:
     void advance_to(uint64_t t);
     uint64_t now() const { return now_; }
     // No callback happens before this time (kForever if none is coming).
-    uint64_t next_event_time() const;
+    uint64_t next_event_time();
 
     NodeTiming timing(int node) const;
     const Counters &counters(int node) const { return published_.at(node); }
@@ -89,6 +91,8 @@ private:
     bool quiet() const;
     void skip_idle(uint64_t t);
     void touch();
+    Node &own_node(int node);
+    void take_changes();
     void step(uint64_t t);
     void release(uint64_t t);
     bool quiescent() const;
@@ -110,6 +114,7 @@ private:
     uint64_t engine_ = 0; // the engine has processed every event before this
     std::vector<Node> nodes_;
     std::vector<Counters> published_;
+    std::vector<uint8_t> changed_; // by node: retimed or asked to send since take_changes (bytes: one thread each)
     std::vector<Fault> faults_;
     std::vector<uint64_t> changes_; // times a stuck span or a disconnection starts or ends
     bool stuck_ = false;
@@ -117,7 +122,6 @@ private:
     bool fast_ = true;
     bool flips_ = false;   // a bit-flip fault was added
     bool babbles_ = false; // a babble fault was added: a node may send what its controller does not
-    uint64_t min_bit_ns_;
     // The idle bus between windows: quiescent() and quiet_until() as last
     // found, kept until something changes the nodes (touch), and the idle
     // time the nodes are yet to skip, up to skip_to_ (0: none), applied

@@ -11,6 +11,12 @@ foreach(t frame confinement faults bus log gateway slcan)
   gtest_discover_tests(test_can_${t} PROPERTIES LABELS unit)
 endforeach()
 
+# Under ThreadSanitizer, which exits with status 66 on a data race.
+add_executable(test_can_bus_threads test_bus_threads.cpp)
+target_link_libraries(test_can_bus_threads PRIVATE pic18can_tsan GTest::gtest_main)
+target_compile_options(test_can_bus_threads PRIVATE -fsanitize=thread)
+gtest_discover_tests(test_can_bus_threads PROPERTIES LABELS unit)
+
 # Bus timing claims (frame durations, arbitration, recovery instants).  Two
 # labels: gtest_discover_tests cannot pass a list, so these are found in the
 # source at configure time.
