@@ -6,23 +6,11 @@
 #include <numeric>
 #include <vector>
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <x86intrin.h>
-#endif
-
 namespace pic18::host_time {
 
 bool g_enabled = false;
 
 namespace {
-
-uint64_t stamp() {
-#if defined(__x86_64__) || defined(__i386__)
-    return __rdtsc();
-#else
-    return static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
-#endif
-}
 
 struct Ticks {
     std::array<uint64_t, kAreas> by_area{};

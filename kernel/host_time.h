@@ -7,9 +7,24 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <x86intrin.h>
+#endif
+
 namespace pic18::host_time {
+
+// The host's time in ticks of the time-stamp counter (of steady_clock where
+// there is none): a few cycles to read, comparable between threads.
+inline uint64_t stamp() {
+#if defined(__x86_64__) || defined(__i386__)
+    return __rdtsc();
+#else
+    return static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
+}
 
 // Wait: a thread waiting for the others at the end of a window (--threads).
 enum class Area : uint8_t { Other, Firmware, Core, Peripherals, Plant, Bus, Wait, Count };
@@ -30,8 +45,10 @@ struct Seconds {
 // seconds (the rate of the time-stamp counter measured until now).
 Seconds totals();
 
-void switch_to(Area a, Area *previous);
-void switch_back(Area previous);
+// Never inlined: a fiber that yields inside a Scope may resume on another
+// thread (System's blocks move), and each call must find that thread's counts.
+[[gnu::noinline]] void switch_to(Area a, Area *previous);
+[[gnu::noinline]] void switch_back(Area previous);
 
 class Scope {
 public:

@@ -11,7 +11,7 @@ System::~System() = default;
 Mcu &System::add(McuConfig config, std::shared_ptr<const FirmwareImage> firmware) {
     if (threads_)
         throw SimError("add the MCUs before choosing the threads");
-    block_begin_.clear();
+    balance_.reset();
     if (!mcus_.empty() && config.fosc_hz != mcus_.front()->config().fosc_hz)
         throw SimError("all MCUs of one system run at the same Fosc");
     mcus_.push_back(std::make_unique<Mcu>(std::move(config), std::move(firmware)));
@@ -58,10 +58,10 @@ void System::set_threads(unsigned n) {
         throw SimError("the number of threads is at least 1");
     threads_.reset();
     auto blocks = static_cast<std::size_t>(std::clamp<std::size_t>(n, 1, std::max<std::size_t>(1, mcus_.size())));
-    block_begin_.clear();
-    for (std::size_t b = 0; b <= blocks; ++b)
-        block_begin_.push_back(b * mcus_.size() / blocks);
+    balance_.emplace(mcus_.size(), blocks);
     results_.assign(blocks, {});
+    finish_.assign(blocks, 0);
+    busy_.assign(blocks, 0);
     if (blocks > 1)
         threads_ = std::make_unique<WindowThreads>(static_cast<unsigned>(blocks),
                                                    [this](std::size_t b) { run_block(b, window_cycle_); });
@@ -74,8 +74,11 @@ void System::run_block(std::size_t block, uint64_t end) {
     if (r.fault || r.error)
         r = {};
     r.earliest = kNever;
+    if (measure_)
+        r.start = host_time::stamp();
+    const std::vector<std::size_t> &begins = balance_->begins();
     try {
-        for (std::size_t i = block_begin_[block]; i < block_begin_[block + 1]; ++i) {
+        for (std::size_t i = begins[block]; i < begins[block + 1]; ++i) {
             try {
                 mcus_[i]->run_until(end);
             } catch (const FirmwareFault &f) {
@@ -87,16 +90,24 @@ void System::run_block(std::size_t block, uint64_t end) {
     } catch (...) {
         r.error = std::current_exception();
     }
+    if (measure_)
+        r.finish = host_time::stamp();
 }
 
+// One window in eight is measured: a time stamp costs some tens of cycles.
 void System::run_window(uint64_t end) {
-    if (block_begin_.empty())
+    if (!balance_)
         set_threads(1);
     window_cycle_ = end;
+    measure_ = threads_ && windows_ % 8 == 0;
+    if (measure_)
+        window_start_ = host_time::stamp();
     if (threads_)
         threads_->run_window();
     else
         run_block(0, end);
+    if (measure_)
+        balance_blocks(host_time::stamp());
     // The earliest fault is the run's, the first MCU's of those at one cycle.
     const FirmwareFault *first = nullptr;
     for (BlockResult &r : results_) {
@@ -109,6 +120,29 @@ void System::run_window(uint64_t end) {
         now_ = std::max(now_, first->cycle);
         throw *first;
     }
+}
+
+// Time stamps of two threads may disagree by a little: a finish read
+// before the window's start counts as at it.
+void System::balance_blocks(uint64_t done) {
+    for (std::size_t b = 0; b < results_.size(); ++b) {
+        const BlockResult &r = results_[b];
+        finish_[b] = r.finish > window_start_ ? r.finish - window_start_ : 0;
+        busy_[b] = r.finish > r.start ? r.finish - r.start : 0;
+    }
+    balance_->add(finish_, busy_, done - window_start_);
+}
+
+const std::vector<std::size_t> &System::block_begins() {
+    if (!balance_)
+        set_threads(1);
+    return balance_->begins();
+}
+
+void System::set_block_begins(std::vector<std::size_t> begins) {
+    if (!balance_)
+        set_threads(1);
+    balance_->set_begins(std::move(begins));
 }
 
 void System::run_until(uint64_t cycle) {

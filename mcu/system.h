@@ -5,6 +5,7 @@
 #pragma once
 
 #include "can/bus.h"
+#include "mcu/block_balance.h"
 #include "mcu/mcu.h"
 #include "mcu/window_threads.h"
 
@@ -29,10 +30,15 @@ public:
 
     // The MCUs of each window split over `n` host threads in blocks of
     // consecutive MCUs (at most one thread per MCU); 1: all on the caller's.
+    // The blocks then follow the host time they take (decisions J2).
     // Outputs are the same for every n (decisions J1).  Call after the
     // MCUs are added.
     void set_threads(unsigned n);
     unsigned threads() const { return threads_ ? threads_->threads() : 1; }
+    // Block b: MCUs [block_begins()[b], block_begins()[b + 1]).
+    const std::vector<std::size_t> &block_begins();
+    // Moves MCUs between the threads at once, as the balance does (tests).
+    void set_block_begins(std::vector<std::size_t> begins);
     // The default for --threads: the host's cores, at least 1.
     static unsigned default_threads();
     void set_window(uint64_t cycles) { window_ = cycles; }
@@ -61,15 +67,20 @@ private:
         std::optional<FirmwareFault> fault;
         std::exception_ptr error;
         uint64_t earliest = kNever;
+        uint64_t start = 0, finish = 0; // host ticks, in measured windows
     };
     uint64_t window_end(uint64_t cycle);
     void run_block(std::size_t block, uint64_t end);
     void run_window(uint64_t end);
+    void balance_blocks(uint64_t done);
 
     std::vector<std::unique_ptr<Mcu>> mcus_;
-    std::vector<std::size_t> block_begin_; // block b: MCUs [begin[b], begin[b + 1])
+    std::optional<BlockBalance> balance_;
     std::vector<BlockResult> results_;
     uint64_t window_cycle_ = 0; // the end of the window being run
+    bool measure_ = false;      // this window's blocks note their host times
+    uint64_t window_start_ = 0; // host ticks, in measured windows
+    std::vector<uint64_t> finish_, busy_;
     std::unique_ptr<WindowThreads> threads_;
     std::unique_ptr<can::Bus> can_;
     uint64_t window_ = kDefaultWindow;

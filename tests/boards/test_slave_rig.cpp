@@ -313,8 +313,12 @@ struct BusRun {
 // The board of `scope --board robot`: eight units of the slave firmware and
 // the master stand-in, which sends every unit its packet (PWM on, home
 // positions) every 20 ms from 20 ms on, as apps/scope/bench.cpp does.
-BusRun robot_board(bool fast_path, double ms) {
-    SlaveRig rig(units_of(SLAVE_FIRMWARE, 8));
+// On more than one thread the units move between the threads every 5 ms,
+// through every split, as the balance may move them (decisions J2).
+BusRun robot_board(bool fast_path, double ms, unsigned threads = 1) {
+    SlaveRigConfig config = units_of(SLAVE_FIRMWARE, 8);
+    config.threads = threads;
+    SlaveRig rig(config);
     rig.bus().set_fast_path(fast_path);
     BusRun r;
     rig.bus().on_frame(
@@ -323,7 +327,14 @@ BusRun robot_board(bool fast_path, double ms) {
     for (uint64_t t = period; t < end; t += period)
         for (int scu = 0; scu < 8; ++scu)
             rig.master().actuate(t, scu, ACT0_PWM_ON | LOCOMOTION_CONTROL, {0, 0, 0});
-    rig.run_until(end);
+    const uint64_t step = 5 * rig.cycles_per_ms();
+    for (std::size_t t = step, i = 0; t < end + step; t += step, ++i) {
+        rig.run_until(std::min(t, end));
+        if (threads == 2)
+            rig.system().set_block_begins({0, 1 + i % 7, 8});
+        else if (threads == 3)
+            rig.system().set_block_begins({0, 1 + i % 5, 6 + i % 2, 8});
+    }
     for (const SensorPacket0 &s : rig.master().sensor0())
         r.answers.push_back(s.cycle * 8 + static_cast<uint64_t>(s.scu));
     r.stats = rig.bus().stats();
@@ -338,6 +349,18 @@ BusRun robot_board(bool fast_path, double ms) {
 // same instants as bit by bit.  In 200 ms: 9 periods (20..180 ms) of 8
 // packets, each unit answering its own with a sensor packet 0: 72 + 72
 // frames.
+// The robot board on two and three threads, its units moved between the
+// threads every 5 ms: the same frames at the same instants as on one.
+TEST(SlaveRig, RobotBoardOnThreadsWithMovingBlocksIsAsOnOne) {
+    BusRun one = robot_board(true, 100);
+    for (unsigned threads : {2u, 3u}) {
+        BusRun more = robot_board(true, 100, threads);
+        EXPECT_EQ(more.frames, one.frames) << threads << " threads";
+        EXPECT_EQ(more.answers, one.answers) << threads << " threads";
+    }
+    EXPECT_GE(one.frames.size(), 4u * 16u);
+}
+
 TEST(SlaveRig, RobotBoardFramesAreAllAtOnceAndAsBitByBit) {
     BusRun fast = robot_board(true, 200), slow = robot_board(false, 200);
     EXPECT_EQ(fast.frames, slow.frames);
