@@ -42,6 +42,16 @@ add_subdirectory(toolchain/gen)
 add_subdirectory(toolchain)
 # Profile-guided optimisation of what follows.
 include(${PROJECT_SOURCE_DIR}/cmake/Pgo.cmake)
+# What follows under ThreadSanitizer (scripts/tsan-check): the simulator's
+# threads, not the toolchain, whose pass plugin loads into clang.
+option(PIC18SIM_TSAN "Build the simulator under ThreadSanitizer (with -DPIC18SIM_PGO=OFF)" OFF)
+if(PIC18SIM_TSAN)
+  if(PIC18SIM_PGO)
+    message(FATAL_ERROR "-DPIC18SIM_TSAN=ON needs -DPIC18SIM_PGO=OFF (the training would run instrumented twice)")
+  endif()
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
 # The MCU model: kernel, peripherals, the chip, inputs and outputs.
 add_subdirectory(kernel)
 add_subdirectory(periph)

@@ -10,11 +10,42 @@
 #include <cstring>
 #include <mutex>
 
+#if defined(__SANITIZE_THREAD__)
+#include <sanitizer/tsan_interface.h>
+#endif
+
 namespace pic18 {
 
 namespace bc = boost::context::detail;
 
 namespace {
+
+// ThreadSanitizer's bookkeeping of a switch to another stack (a sanitizer
+// build only: scripts/tsan-check).
+void *tsan_create() {
+#if defined(__SANITIZE_THREAD__)
+    return __tsan_create_fiber(0);
+#else
+    return nullptr;
+#endif
+}
+void tsan_destroy([[maybe_unused]] void *fiber) {
+#if defined(__SANITIZE_THREAD__)
+    __tsan_destroy_fiber(fiber);
+#endif
+}
+void *tsan_current() {
+#if defined(__SANITIZE_THREAD__)
+    return __tsan_get_current_fiber();
+#else
+    return nullptr;
+#endif
+}
+void tsan_switch([[maybe_unused]] void *fiber) {
+#if defined(__SANITIZE_THREAD__)
+    __tsan_switch_to_fiber(fiber, 0);
+#endif
+}
 
 thread_local Fiber *t_current = nullptr;
 
@@ -110,6 +141,7 @@ Fiber::Fiber(std::function<void()> body, std::size_t stack_bytes) : body_(std::m
     }
     // The stack grows down: fcontext takes the top address.
     self_ = bc::make_fcontext(mapping_ + mapping_bytes_, stack_bytes_, &Fiber::entry);
+    tsan_self_ = tsan_create();
     static std::once_flag installed;
     std::call_once(installed, [] {
         dl_iterate_phdr(find_own_code, nullptr);
@@ -124,7 +156,10 @@ Fiber::Fiber(std::function<void()> body, std::size_t stack_bytes) : body_(std::m
 // A fiber whose body never finished is simply dropped with its stack: nothing
 // on it owns resources (firmware frames are plain C; the simulator keeps no
 // owning locals across a yield).
-Fiber::~Fiber() { munmap(mapping_, mapping_bytes_); }
+Fiber::~Fiber() {
+    tsan_destroy(tsan_self_);
+    munmap(mapping_, mapping_bytes_);
+}
 
 void Fiber::entry(bc::transfer_t t) {
     auto *self = static_cast<Fiber *>(t.data);
@@ -158,12 +193,15 @@ void Fiber::resume() {
     Fiber *outer = t_current;
     t_current = this;
     inside_ = true;
+    tsan_caller_ = tsan_current();
     if (sigsetjmp(trap_, 0) != 0) {
+        tsan_switch(tsan_caller_);
         t_current = outer;
         inside_ = false;
         dead_ = true;
         throw FiberFault(signo_, code_, address_, pc_, overflow_);
     }
+    tsan_switch(tsan_self_);
     bc::transfer_t t = bc::jump_fcontext(self_, this);
     self_ = t.fctx;
     t_current = outer;
@@ -171,6 +209,7 @@ void Fiber::resume() {
 }
 
 void Fiber::yield() {
+    tsan_switch(tsan_caller_);
     bc::transfer_t t = bc::jump_fcontext(caller_, this);
     caller_ = t.fctx;
 }

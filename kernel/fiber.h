@@ -62,6 +62,9 @@ private:
     int signo_ = 0, code_ = 0;
     uintptr_t address_ = 0, pc_ = 0;
     bool overflow_ = false;
+    // Under ThreadSanitizer: the fiber's context and its resumer's, so that
+    // it follows the switches between stacks.
+    void *tsan_self_ = nullptr, *tsan_caller_ = nullptr;
 };
 
 } // namespace pic18
