@@ -23,7 +23,19 @@ void SfrBus::define(void *owner, std::initializer_list<SfrSpec> specs) {
         if (s.bits.overlapping())
             throw std::logic_error("SFR " + hex(s.addr) + " gives a bit two access kinds");
         r = Reg{s.reset, SfrStore(s.bits), s.stable, owner, s.read, s.pre_write, s.write};
+        update_plain(s.addr - kBase);
     }
+}
+
+void SfrBus::set_tracer(std::function<void(const SfrAccess &)> tracer) {
+    tracer_ = std::move(tracer);
+    for (std::size_t i = 0; i < regs_.size(); ++i)
+        update_plain(i);
+}
+
+void SfrBus::update_plain(std::size_t i) {
+    const Reg &r = regs_[i];
+    plain_[i] = r.owner && !r.read && !tracer_ ? &r.value : nullptr;
 }
 
 uint8_t SfrBus::read(uint16_t addr) {

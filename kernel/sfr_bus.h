@@ -120,7 +120,11 @@ public:
     bool bit(uint16_t addr, unsigned bit) const { return (get(addr) >> bit) & 1; }
 
     // Every firmware access, in order (tests and debugging; costs nothing when unset).
-    void set_tracer(std::function<void(const SfrAccess &)> tracer) { tracer_ = std::move(tracer); }
+    void set_tracer(std::function<void(const SfrAccess &)> tracer);
+    // By register (addr - kBase): where the value of a plain one lives, one
+    // whose read only returns it (defined, no read hook, no tracer set), or
+    // null.  The firmware's stub reads these without calling read().
+    const uint8_t *const *plain_reads() const { return plain_.data(); }
 
     bool stable(uint16_t addr) const;
     bool defined(uint16_t addr) const { return addr >= kBase && regs_[addr - kBase].owner; }
@@ -139,7 +143,10 @@ private:
     };
     [[gnu::noinline]] static void write_after_pre(Reg &r, uint16_t addr, uint8_t old_value, uint8_t new_value);
 
+    void update_plain(std::size_t i);
+
     std::array<Reg, 0x100> regs_{};
+    std::array<const uint8_t *, 0x100> plain_{};
     std::map<uint16_t, uint64_t> unimplemented_;
     std::function<void(const SfrAccess &)> tracer_;
 };

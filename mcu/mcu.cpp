@@ -31,7 +31,7 @@ Mcu::Mcu(McuConfig config, std::shared_ptr<const FirmwareImage> firmware)
     if (!firmware_)
         return;
     *firmware_->clock() = pic18_clock{0, 0};
-    rt_ = pic18_rt{PIC18_ABI_VERSION, this, &rt_read, &rt_write, &rt_sync, &rt_spin, &rt_fault};
+    rt_ = pic18_rt{PIC18_ABI_VERSION, this, &rt_read, &rt_write, &rt_sync, &rt_spin, &rt_fault, bus_.plain_reads()};
     firmware_->install(&rt_);
     irq_.set_isr(Vector::High, firmware_->isr_high());
     irq_.set_isr(Vector::Low, firmware_->isr_low());

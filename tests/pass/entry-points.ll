@@ -24,7 +24,7 @@ target triple = "x86_64-pc-linux-gnu"
 @llvm.compiler.used = appending global [2 x i8*] [i8* bitcast (void ()* @isr to i8*), i8* bitcast (void ()* @isr_low to i8*)], section "llvm.metadata"
 
 ; ISR: @__pic18_profile = private unnamed_addr constant [8 x i8] c"xc8-pro\00"
-; ISR: @__pic18_pass_info = constant { i32, i32, i8*, i32, i32 } { i32 1345402963, i32 3, i8* getelementptr inbounds ([8 x i8], [8 x i8]* @__pic18_profile, i32 0, i32 0), i32 1, i32 1 }
+; ISR: @__pic18_pass_info = constant { i32, i32, i8*, i32, i32 } { i32 1345402963, i32 4, i8* getelementptr inbounds ([8 x i8], [8 x i8]* @__pic18_profile, i32 0, i32 0), i32 1, i32 1 }
 
 ; Prologue 5 + flag = 1 (MOVLW + MOVWF) 2 + epilogue 6.
 ; ISR-LABEL: define void @__pic18_isr_high()
@@ -75,7 +75,7 @@ target triple = "x86_64-pc-linux-gnu"
 
 ; A file without interrupts carries a weak marker, so that the file that
 ; defines them decides the flags at link time.
-; PLAIN: @__pic18_pass_info = weak constant { i32, i32, i8*, i32, i32 } { i32 1345402963, i32 3, i8* getelementptr inbounds ([8 x i8], [8 x i8]* @__pic18_profile, i32 0, i32 0), i32 0, i32 0 }
+; PLAIN: @__pic18_pass_info = weak constant { i32, i32, i8*, i32, i32 } { i32 1345402963, i32 4, i8* getelementptr inbounds ([8 x i8], [8 x i8]* @__pic18_profile, i32 0, i32 0), i32 0, i32 0 }
 ; PLAIN-LABEL: define i32 @__pic18_main()
 define i32 @main() {
   ret i32 0

@@ -160,3 +160,33 @@ TEST(SfrBus, BadTablesAreClearErrors) {
     EXPECT_THROW(bus.define(&owner, {{0xEFF, 0x00, rw(0xFF)}}), std::logic_error);
     EXPECT_THROW(bus.define(&owner, {{0x1000, 0x00, rw(0xFF)}}), std::logic_error);
 }
+
+namespace {
+uint8_t read_hook(void *, uint16_t) { return 0x99; }
+} // namespace
+
+// The table the firmware's stub reads plain registers from: a register with
+// no read hook points at its value (which the peripheral and writes keep
+// current), one with a hook or none defined is null, and so is every one
+// while a tracer wants to see each read.
+TEST(SfrBus, PlainReadsPointAtTheValuesOfRegistersWithoutAReadHook) {
+    SfrBus bus;
+    int owner = 0;
+    bus.define(&owner, {{kReg, 0x12, rw(0xFF)}, {kReg + 1, 0, rw(0xFF), &read_hook}});
+    const uint8_t *const *plain = bus.plain_reads();
+    ASSERT_NE(plain[kReg - SfrBus::kBase], nullptr);
+    EXPECT_EQ(*plain[kReg - SfrBus::kBase], 0x12);
+    bus.write(kReg, 0x34);
+    EXPECT_EQ(*plain[kReg - SfrBus::kBase], 0x34);
+    bus.set(kReg, 0x56);
+    EXPECT_EQ(*plain[kReg - SfrBus::kBase], bus.read(kReg));
+    EXPECT_EQ(plain[kReg + 1 - SfrBus::kBase], nullptr);
+    EXPECT_EQ(plain[kReg + 2 - SfrBus::kBase], nullptr);
+
+    std::vector<SfrAccess> seen;
+    bus.set_tracer([&seen](const SfrAccess &a) { seen.push_back(a); });
+    EXPECT_EQ(plain[kReg - SfrBus::kBase], nullptr);
+    bus.set_tracer(nullptr);
+    EXPECT_NE(plain[kReg - SfrBus::kBase], nullptr);
+    EXPECT_EQ(plain[kReg + 1 - SfrBus::kBase], nullptr);
+}

@@ -12,13 +12,14 @@
  *   - the entry points renamed: __pic18_main, __pic18_isr_high, __pic18_isr_low
  *   - the marker global:      __pic18_pass_info (a struct pic18_pass_info)
  * The stub (pic18_fwrt.c) defines the globals and forwards the calls through
- * the function table the loader installs in __pic18_rt. */
+ * the function table the loader installs in __pic18_rt (a read of a plain
+ * register it answers from the table's pointer to the value). */
 #ifndef PIC18_ABI_H
 #define PIC18_ABI_H
 
 #include <stdint.h>
 
-#define PIC18_ABI_VERSION 3u
+#define PIC18_ABI_VERSION 4u
 #define PIC18_PASS_MAGIC 0x50313853u /* "S81P" */
 
 /* SFR space is modelled as the top of the 4 KiB data memory: 0xF00..0xFFF on
@@ -73,6 +74,10 @@ struct pic18_rt {
     void (*sync)(void *ctx);
     void (*spin)(void *ctx, const struct pic18_spin_loop *loop);
     void (*fault)(void *ctx, const char *message); /* does not return */
+    /* By SFR (addr - PIC18_SFR_FIRST): where the value of a register that a
+     * read only returns lives (no read hook), or null; never null itself.
+     * __pic18_sfr_read returns such a value without a call. */
+    const uint8_t *const *plain;
 };
 
 #endif

@@ -21,7 +21,18 @@ __asm__(".globl __pic18_rt\n\t.type __pic18_rt, @object\n\t.size __pic18_rt, 8\n
 
 EXPORT volatile uint8_t __pic18_sfr[PIC18_DATA_SIZE];
 
-uint8_t __pic18_sfr_read(uint16_t addr) { return __pic18_rt_area.rt->read(__pic18_rt_area.rt->ctx, addr); }
+/* Most reads are of plain registers (PIR1 alone, polled by every ISR, is
+ * half of them on the robot): the value, without a call into the simulator. */
+uint8_t __pic18_sfr_read(uint16_t addr) {
+    const struct pic18_rt *rt = __pic18_rt_area.rt;
+    uint16_t i = (uint16_t)(addr - PIC18_SFR_FIRST);
+    if (i < PIC18_DATA_SIZE - PIC18_SFR_FIRST) {
+        const uint8_t *value = rt->plain[i];
+        if (value)
+            return *value;
+    }
+    return rt->read(rt->ctx, addr);
+}
 
 void __pic18_sfr_write(uint16_t addr, uint8_t value) {
     __pic18_rt_area.rt->write(__pic18_rt_area.rt->ctx, addr, value);

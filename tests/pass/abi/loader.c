@@ -94,7 +94,8 @@ int main(int argc, char **argv) {
 
     clock_ = need(fw, "__pic18_clock");
     clock_->horizon = UINT64_MAX;
-    static const struct pic18_rt rt = {PIC18_ABI_VERSION, NULL, rt_read, rt_write, rt_sync, rt_spin, rt_fault};
+    static const uint8_t *plain[PIC18_DATA_SIZE - PIC18_SFR_FIRST];
+    static const struct pic18_rt rt = {PIC18_ABI_VERSION, NULL, rt_read, rt_write, rt_sync, rt_spin, rt_fault, plain};
     *(const struct pic18_rt **)need(fw, "__pic18_rt") = &rt;
     void (*entry)(void) = (void (*)(void))need(fw, "__pic18_main");
     void (*isr_high)(void) = (void (*)(void))need(fw, "__pic18_isr_high");
@@ -119,5 +120,15 @@ int main(int argc, char **argv) {
     static const struct access low_trace[] = {{'R', 0xF8B, 0x77, 33}, {'W', 0xF8B, 0x77 & ~2, 33}};
     expect_trace(8, low_trace, 2);
     expect(clock_->cycles == 44, "low ISR: prologue 10 + BCF 1 + epilogue 11");
+
+    /* LATC plain: the stub reads its value where the table points, with no
+     * call; the cycles are the pass's, the same as before. */
+    static const uint8_t latc = 0x10;
+    plain[0xF8B - PIC18_SFR_FIRST] = &latc;
+    isr_high();
+    static const struct access plain_trace[] = {{'W', 0xF8B, 0x10 | 1, 50}};
+    expect_trace(10, plain_trace, 1);
+    expect(traced == 11, "a plain register's read makes no call");
+    expect(clock_->cycles == 56, "high ISR again: 12 Tcy");
     return failures ? 1 : 0;
 }
