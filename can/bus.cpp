@@ -104,12 +104,15 @@ Node &Bus::own_node(int node) {
     if (skip_to_ && !changed)
         n.skip_idle_until(skip_to_);
     changed = 1;
+    any_changed_.store(true, std::memory_order_relaxed);
     return n;
 }
 
+// The window's barrier orders the marks before this.
 void Bus::take_changes() {
-    if (std::find(changed_.begin(), changed_.end(), 1) == changed_.end())
+    if (!any_changed_.load(std::memory_order_relaxed))
         return;
+    any_changed_.store(false, std::memory_order_relaxed);
     for (size_t i = 0; i < nodes_.size(); ++i)
         if (!std::exchange(changed_[i], 0) && skip_to_)
             nodes_[i].skip_idle_until(skip_to_);

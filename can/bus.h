@@ -12,6 +12,7 @@
 #include "can/faults.h"
 #include "can/node.h"
 
+#include <atomic>
 #include <functional>
 #include <queue>
 #include <vector>
@@ -115,6 +116,7 @@ private:
     std::vector<Node> nodes_;
     std::vector<Counters> published_;
     std::vector<uint8_t> changed_; // by node: retimed or asked to send since take_changes (bytes: one thread each)
+    std::atomic<bool> any_changed_{false}; // some node is marked (set by any thread)
     std::vector<Fault> faults_;
     std::vector<uint64_t> changes_; // times a stuck span or a disconnection starts or ends
     bool stuck_ = false;
