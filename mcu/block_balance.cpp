@@ -28,13 +28,32 @@ bool BlockBalance::add(const std::vector<uint64_t> &finish, const std::vector<ui
     uint64_t last_worker = blocks() > 1 ? *std::max_element(finish.begin() + 1, finish.end()) : 0;
     if (last_worker > finish[0] && seen_done > last_worker)
         seen_late_ += seen_done - last_worker, ++waited_;
+    window_sum_ += seen_done;
     if (++windows_ < kEpoch)
         return false;
-    bool moved = rebalance();
+    bool moved = !alone_ && rebalance();
+    choose_way(static_cast<double>(window_sum_) / windows_);
     std::fill(finish_.begin(), finish_.end(), 0);
     std::fill(busy_.begin(), busy_.end(), 0);
-    seen_late_ = waited_ = windows_ = 0;
+    seen_late_ = window_sum_ = 0;
+    waited_ = windows_ = 0;
     return moved;
+}
+
+// After a trial the faster way stays for kStay epochs, then the other is
+// tried again: the work in a window changes as the firmware does.
+void BlockBalance::choose_way(double mean_window) {
+    (alone_ ? mean_alone_ : mean_threads_) = mean_window;
+    if (trying_) {
+        alone_ = mean_alone_ < mean_threads_;
+        trying_ = false;
+        stay_ = kStay;
+        return;
+    }
+    if (stay_ > 0 && --stay_ > 0)
+        return;
+    alone_ = !alone_;
+    trying_ = true;
 }
 
 // Moving one MCU of mean cost c from the block s done last to its neighbour

@@ -102,10 +102,11 @@ void System::run_window(uint64_t end) {
     measure_ = threads_ && windows_ % 8 == 0;
     if (measure_)
         window_start_ = host_time::stamp();
-    if (threads_)
+    if (threads_ && !balance_->alone())
         threads_->run_window();
     else
-        run_block(0, end);
+        for (std::size_t b = 0; b < results_.size(); ++b)
+            run_block(b, end);
     if (measure_)
         balance_blocks(host_time::stamp());
     // The earliest fault is the run's, the first MCU's of those at one cycle.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 using namespace pic18;
@@ -13,16 +14,28 @@ namespace {
 
 using Sizes = std::vector<std::size_t>;
 
-// A whole epoch of windows alike: each block finishing at `finish` after
-// the window's start, having run for `busy`; the caller sees them all done
-// at the last finish, or at `seen_done`.
-bool epoch(BlockBalance &b, const std::vector<uint64_t> &finish, const std::vector<uint64_t> &busy,
-           uint64_t seen_done = 0) {
-    seen_done = std::max(seen_done, *std::max_element(finish.begin(), finish.end()));
+bool run_epoch(BlockBalance &b, const std::vector<uint64_t> &finish, const std::vector<uint64_t> &busy,
+               uint64_t seen_done) {
     bool moved = false;
     for (unsigned w = 0; w < BlockBalance::kEpoch; ++w)
         moved = b.add(finish, busy, seen_done);
     return moved;
+}
+
+// A whole epoch of windows alike on the threads: each block finishing at
+// `finish` after the window's start, having run for `busy`; the caller sees
+// them all done at the last finish, or at `seen_done`.  A trial of the
+// caller alone due first is played out, slower: all the blocks one after
+// the other.
+bool epoch(BlockBalance &b, const std::vector<uint64_t> &finish, const std::vector<uint64_t> &busy,
+           uint64_t seen_done = 0) {
+    if (b.alone()) {
+        std::vector<uint64_t> ends(busy.size());
+        std::partial_sum(busy.begin(), busy.end(), ends.begin());
+        run_epoch(b, ends, busy, ends.back());
+    }
+    EXPECT_FALSE(b.alone());
+    return run_epoch(b, finish, busy, std::max(seen_done, *std::max_element(finish.begin(), finish.end())));
 }
 
 } // namespace
@@ -110,4 +123,41 @@ TEST(BlockBalance, SplitsThatDoNotFitAreRefused) {
     EXPECT_THROW(b.set_begins({0, 3, 6, 9}), std::invalid_argument);
     b.set_begins({0, 8, 9});
     EXPECT_EQ(b.begins(), (Sizes{0, 8, 9}));
+}
+
+// Windows that take longer on the threads than on the caller alone (too
+// little work in each for the hand-over between threads): after the first
+// epoch on the threads the caller tries alone, is faster, and stays so for
+// kStay more epochs; then the threads get another trial, lose it, and the
+// caller goes on alone.  The split does not move while the caller runs alone.
+TEST(BlockBalance, TheCallerRunsAloneWhenThatIsFaster) {
+    BlockBalance b(9, 2);
+    EXPECT_FALSE(b.alone());
+    run_epoch(b, {1000, 1000}, {1000, 1000}, 3000);
+    EXPECT_TRUE(b.alone()); // the trial
+    run_epoch(b, {1000, 2000}, {1000, 1000}, 2000);
+    for (unsigned e = 1; e < BlockBalance::kStay; ++e) {
+        EXPECT_TRUE(b.alone()) << e;
+        EXPECT_FALSE(run_epoch(b, {1000, 6000}, {1000, 5000}, 2000)) << e;
+    }
+    EXPECT_TRUE(b.alone());
+    run_epoch(b, {1000, 2000}, {1000, 1000}, 2000);
+    EXPECT_FALSE(b.alone()); // the threads' trial
+    run_epoch(b, {1000, 1000}, {1000, 1000}, 3000);
+    EXPECT_TRUE(b.alone());
+    EXPECT_EQ(b.begins(), (Sizes{0, 4, 9}));
+}
+
+// The other way round: the trial alone is slower, and the threads stay for
+// kStay epochs before the next trial.
+TEST(BlockBalance, TheThreadsStayWhenTheyAreFaster) {
+    BlockBalance b(9, 2);
+    run_epoch(b, {2000, 2000}, {2000, 2000}, 2000);
+    ASSERT_TRUE(b.alone());
+    run_epoch(b, {2000, 4000}, {2000, 2000}, 4000);
+    for (unsigned e = 0; e < BlockBalance::kStay; ++e) {
+        EXPECT_FALSE(b.alone()) << e;
+        run_epoch(b, {2000, 2000}, {2000, 2000}, 2000);
+    }
+    EXPECT_TRUE(b.alone()); // the next trial
 }
