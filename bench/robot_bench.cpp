@@ -6,7 +6,8 @@
 // phua-sim's pty does, decisions H2).  Prints, for the 4 simulated seconds
 // after a 3 s warm-up, with spin-loop fast-forward on and off: simulated
 // cycles per wall second (all nine MCUs), the real-time factor, and per
-// simulated second the lock-step windows, fiber switches, parked spin
+// simulated second the lock-step windows (and those the calling thread ran
+// alone, decisions J2), fiber switches, parked spin
 // loops, CAN frames and those taken at once, and the PC's exchanges; then
 // the host time per MCU-second by area (firmware, core, peripherals, plant,
 // bus) from one more run with kernel/host_time's accounting on.  Each speed
@@ -69,7 +70,7 @@ struct Pc {
 
 struct Figures {
     double wall = 0;
-    uint64_t cycles = 0, windows = 0, resumes = 0, parked = 0, frames = 0, at_once = 0, exchanges = 0;
+    uint64_t cycles = 0, windows = 0, alone = 0, resumes = 0, parked = 0, frames = 0, at_once = 0, exchanges = 0;
     host_time::Seconds split;
 };
 
@@ -84,6 +85,7 @@ Figures counters(Robot &robot, const Pc &pc, uint64_t frames) {
     return {0,
             robot.now(),
             robot.system().windows(),
+            robot.system().windows_alone(),
             sum(robot, &Mcu::fiber_resumes),
             sum(robot, &Mcu::parked_windows),
             frames,
@@ -118,6 +120,7 @@ Figures run(bool spin_ff, bool split = false) {
     host_time::enable(false);
     for (auto [field, from] : {std::pair{&Figures::cycles, before.cycles},
                                {&Figures::windows, before.windows},
+                               {&Figures::alone, before.alone},
                                {&Figures::resumes, before.resumes},
                                {&Figures::parked, before.parked},
                                {&Figures::frames, before.frames},
@@ -137,10 +140,11 @@ double report(const char *label, bool spin_ff) {
     double mcus = 1 + SERIAL_SCU_COUNT;
     std::printf("%-24s %9.2e cycles/s (9 MCUs)  real-time factor %6.2f\n", label,
                 static_cast<double>(best.cycles) * mcus / best.wall, kMeasuredS / best.wall);
-    std::printf("%-24s per simulated second: %.0f windows, %.0f fiber switches, %.0f parked spin loops, "
-                "%.0f CAN frames (%.0f at once), %.0f PC exchanges\n",
-                "", best.windows / kMeasuredS, best.resumes / kMeasuredS, best.parked / kMeasuredS,
-                best.frames / kMeasuredS, best.at_once / kMeasuredS, best.exchanges / kMeasuredS);
+    std::printf("%-24s per simulated second: %.0f windows (%.0f of them on the calling thread alone), %.0f fiber "
+                "switches, %.0f parked spin loops, %.0f CAN frames (%.0f at once), %.0f PC exchanges\n",
+                "", best.windows / kMeasuredS, best.alone / kMeasuredS, best.resumes / kMeasuredS,
+                best.parked / kMeasuredS, best.frames / kMeasuredS, best.at_once / kMeasuredS,
+                best.exchanges / kMeasuredS);
     return best.wall;
 }
 

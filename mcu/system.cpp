@@ -102,11 +102,13 @@ void System::run_window(uint64_t end) {
     measure_ = threads_ && windows_ % 8 == 0;
     if (measure_)
         window_start_ = host_time::stamp();
-    if (threads_ && !balance_->alone())
+    if (threads_ && !balance_->alone()) {
         threads_->run_window();
-    else
+    } else {
+        windows_alone_ += threads_ != nullptr;
         for (std::size_t b = 0; b < results_.size(); ++b)
             run_block(b, end);
+    }
     if (measure_)
         balance_blocks(host_time::stamp());
     // The earliest fault is the run's, the first MCU's of those at one cycle.

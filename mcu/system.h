@@ -43,8 +43,10 @@ public:
     static unsigned default_threads();
     void set_window(uint64_t cycles) { window_ = cycles; }
     uint64_t now() const { return now_; }
-    // Lock-step windows run so far (the benchmark's counter).
+    // Lock-step windows run so far (the benchmark's counters): all, and
+    // those the calling thread ran alone although it had others (J2).
     uint64_t windows() const { return windows_; }
+    uint64_t windows_alone() const { return windows_alone_; }
 
     // One CAN bus of `bit_ns` per bit joining the CAN modules of every MCU
     // added so far (node n = the n-th MCU).  Windows then end at the bus's
@@ -86,6 +88,7 @@ private:
     uint64_t window_ = kDefaultWindow;
     uint64_t now_ = 0;
     uint64_t windows_ = 0;
+    uint64_t windows_alone_ = 0;
 };
 
 } // namespace pic18
