@@ -10,17 +10,13 @@
 #include <chrono>
 #include <cstdint>
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <x86intrin.h>
-#endif
-
 namespace pic18::host_time {
 
 // The host's time in ticks of the time-stamp counter (of steady_clock where
 // there is none): a few cycles to read, comparable between threads.
 inline uint64_t stamp() {
 #if defined(__x86_64__) || defined(__i386__)
-    return __rdtsc();
+    return __builtin_ia32_rdtsc(); // the builtin: no intrinsics header in every file that times
 #else
     return static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
 #endif
