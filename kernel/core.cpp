@@ -54,8 +54,6 @@ void Core::end_window_now() {
         set_window_end(clock_->cycles);
 }
 
-void Core::update_horizon() { clock_->horizon = std::min({attention_, window_end_, earliest_}); }
-
 // The segment the firmware just charged ends at cycles; the due point lies
 // inside it.  Time goes back to the due point, what is due happens (an ISR
 // runs there, at its exact cycle), then the rest of the segment is charged.

@@ -6,6 +6,7 @@
 
 #include "pic18_abi.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -110,7 +111,7 @@ private:
     void step();
     void pass_due_point();
     void fire_due();
-    void update_horizon();
+    void update_horizon() { clock_->horizon = std::min(std::min(attention_, window_end_), earliest_); }
     void unlink(Event &e);
 
     pic18_clock *clock_;

@@ -104,14 +104,20 @@ void InterruptController::write_control(uint16_t addr, uint8_t, uint8_t) { evalu
 // masks; every such set of registers keeps the enable and priority bit of a
 // source at one fixed offset from its flag bit, checked here.
 void InterruptController::build_groups() {
+    auto end = groups_.begin();
     for (const Source &s : kSources) {
         int enable_shift = s.enable_bit - s.flag_bit;
         int priority_shift = s.priority_reg ? s.priority_bit - s.flag_bit : 0;
-        auto g = std::find_if(groups_.begin(), groups_.end(),
+        auto g = std::find_if(groups_.begin(), end,
                               [&](const Group &x) { return x.flag_reg == s.flag_reg && x.enable_reg == s.enable_reg; });
-        if (g == groups_.end())
-            g = groups_.insert(groups_.end(), Group{s.flag_reg, s.enable_reg, 0, 0, 0, s.peripheral, enable_shift, 0,
-                                                    bus_.cell(s.flag_reg), bus_.cell(s.enable_reg), nullptr});
+        if (g == end) {
+            if (end == groups_.end())
+                throw std::logic_error("more interrupt groups than a mask holds");
+            g = end++;
+            g->flag_reg = s.flag_reg, g->enable_reg = s.enable_reg, g->peripheral = s.peripheral;
+            g->enable_shift = enable_shift;
+            g->flags = bus_.cell(s.flag_reg), g->enables = bus_.cell(s.enable_reg);
+        }
         if (g->enable_shift != enable_shift || g->peripheral != s.peripheral)
             throw std::logic_error("interrupt sources of one flag register laid out differently");
         uint8_t bit = static_cast<uint8_t>(1u << s.flag_bit);
@@ -125,9 +131,8 @@ void InterruptController::build_groups() {
             throw std::logic_error("interrupt priorities of one flag register laid out differently");
         }
     }
-    if (groups_.size() > 8)
-        throw std::logic_error("more interrupt groups than a mask holds");
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
+    n_groups_ = static_cast<std::size_t>(end - groups_.begin());
+    for (std::size_t g = 0; g < n_groups_; ++g) {
         auto bit = static_cast<uint8_t>(1u << g);
         for (uint16_t reg : {groups_[g].flag_reg, groups_[g].enable_reg, groups_[g].priority_reg})
             if (reg)
@@ -135,6 +140,7 @@ void InterruptController::build_groups() {
         if (groups_[g].peripheral)
             peripheral_groups_ |= bit;
     }
+    intcon_ = bus_.cell(sfr::INTCON), rcon_ = bus_.cell(sfr::RCON);
 }
 
 namespace {
@@ -159,22 +165,19 @@ void InterruptController::refresh_group(std::size_t i) {
 
 // What the registers ask for now: which vectors have a request (flag and
 // enable) and which would vector under the global enables.  `changed`: the
-// groups whose registers may have changed since the last call.
+// groups whose registers may have changed since the last call (groups_of_
+// holds only groups that exist).
 void InterruptController::refresh(uint8_t changed) {
-    changed &= static_cast<uint8_t>((1u << groups_.size()) - 1);
     for (unsigned m = changed; m; m &= m - 1)
         refresh_group(static_cast<std::size_t>(__builtin_ctz(m)));
-    bool high = high_ != 0, low = low_ != 0;
-    bool core_source = (any_ & ~peripheral_groups_) != 0, peripheral = (any_ & peripheral_groups_) != 0;
-    bool ipen = bus_.bit(sfr::RCON, b::RCON::IPEN);
-    bool gieh = bus_.bit(sfr::INTCON, b::INTCON::GIEH);
-    bool giel = bus_.bit(sfr::INTCON, b::INTCON::GIEL);
-    if (!ipen) {
-        requested_ = {high || low, false};
+    bool gieh = (*intcon_ >> b::INTCON::GIEH) & 1, giel = (*intcon_ >> b::INTCON::GIEL) & 1;
+    if (!((*rcon_ >> b::RCON::IPEN) & 1)) {
+        bool core_source = any_ & ~peripheral_groups_, peripheral = any_ & peripheral_groups_;
+        requested_ = {any_ != 0, false}; // every group asking asks on one vector or the other
         wanted_ = {gieh && (core_source || (giel && peripheral)), false}; // GIEL is PEIE here
     } else {
-        requested_ = {high, low};
-        wanted_ = {gieh && high, gieh && giel && low};
+        requested_ = {high_ != 0, low_ != 0};
+        wanted_ = {gieh && high_, gieh && giel && low_};
     }
 }
 

@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace pic18 {
 
@@ -113,12 +112,14 @@ private:
         int enable_shift, priority_shift;            // register bit = flag bit + shift
         const uint8_t *flags, *enables, *priorities; // the registers' values in the bus
     };
-    std::vector<Group> groups_;
+    std::array<Group, 8> groups_{};
+    std::size_t n_groups_ = 0;
     // The groups (bit g: groups_[g]) whose registers ask for an interrupt,
     // one of high and one of low priority; each group's bits are recomputed
     // only when a change touches its registers.
     uint8_t any_ = 0, high_ = 0, low_ = 0;
     uint8_t peripheral_groups_ = 0;
+    const uint8_t *intcon_, *rcon_; // GIEH/GIEL and IPEN, read on every refresh
     // By SFR (address - SfrBus::kBase): the groups reading it, as a bit mask.
     std::array<uint8_t, 256> groups_of_{};
     void build_groups();
