@@ -27,13 +27,14 @@ Bus::Bus(uint64_t bit_ns) : bit_ns_(bit_ns) {
         throw std::invalid_argument("CAN bit time must be positive");
 }
 
-int Bus::attach(Controller &c, NodeConfig config) {
+int Bus::attach(Controller &c, NodeConfig config, Inbox *inbox) {
     uint64_t bit = config.bit_ns ? config.bit_ns : bit_ns_;
     if (config.sample_permille == 0 || config.sample_permille >= 1000 || config.sjw_permille >= 1000)
         throw std::invalid_argument("CAN sample point and SJW must lie inside the bit");
     touch();
     int id = static_cast<int>(nodes_.size());
     nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000, bit * config.sjw_permille / 1000);
+    inboxes_.push_back(inbox);
     published_.emplace_back();
     changed_.push_back(0);
     return id;
@@ -120,9 +121,25 @@ void Bus::take_changes() {
     quiet_ = Quiet::Unknown;
 }
 
+// A node with an inbox takes what its controller gets at once; the bus
+// keeps the rest (published counters, what the observers see) as a record.
+// What no controller takes (a babbling fault's frames) is dropped.
 void Bus::report(Report r) {
+    using K = Report::Kind;
     r.seq = seq_++;
-    reports_.push(r);
+    bool for_controller = r.kind != K::Log && r.kind != K::Counters && r.to_controller;
+    bool record = r.kind == K::State || r.kind == K::Counters || r.kind == K::Log;
+    if (Inbox *in = inboxes_[static_cast<size_t>(r.node)]) {
+        r.posted = true;
+        if (for_controller || r.kind == K::Counters)
+            in->post(r);
+        if (record)
+            records_.push(r);
+    } else if (for_controller) {
+        reports_.push(r);
+    } else if (record) {
+        records_.push(r);
+    }
 }
 
 std::optional<Frame> Bus::offer(int node, uint64_t when, bool &babble) {
@@ -227,37 +244,52 @@ void Bus::touch() {
     quiet_ = Quiet::Unknown;
 }
 
+void deliver(Controller &c, const Report &r) {
+    switch (r.kind) {
+    case Report::Kind::ArbitrationLost:
+        if (r.to_controller)
+            c.on_arbitration_lost(r.when);
+        break;
+    case Report::Kind::Error:
+        if (r.to_controller)
+            c.on_error(r.when, r.error, r.transmitting);
+        break;
+    case Report::Kind::Transmitted:
+        if (r.to_controller)
+            c.on_transmitted(r.when, r.frame);
+        break;
+    case Report::Kind::Received: c.on_received(r.when, r.frame); break;
+    case Report::Kind::State: c.on_state(r.when, r.counters); break;
+    case Report::Kind::Counters:
+    case Report::Kind::Log: break;
+    }
+}
+
+// The earliest report of either queue due by t.
+bool Bus::next_due(uint64_t t, Report &r) {
+    bool calls = !reports_.empty() && reports_.top().when <= t;
+    bool records = !records_.empty() && records_.top().when <= t;
+    if (calls && records)
+        calls = !Later{}(reports_.top(), records_.top());
+    else if (!calls && !records)
+        return false;
+    auto &q = calls ? reports_ : records_;
+    r = q.top();
+    q.pop();
+    return true;
+}
+
 void Bus::release(uint64_t t) {
-    while (!reports_.empty() && reports_.top().when <= t) {
-        Report r = reports_.top();
-        reports_.pop();
-        Controller *c = nodes_[r.node].controller();
-        switch (r.kind) {
-        case Report::Kind::ArbitrationLost:
-            if (r.to_controller)
-                c->on_arbitration_lost(r.when);
-            break;
-        case Report::Kind::Error:
-            if (r.to_controller)
-                c->on_error(r.when, r.error, r.transmitting);
-            break;
-        case Report::Kind::Transmitted:
-            if (r.to_controller)
-                c->on_transmitted(r.when, r.frame);
-            break;
-        case Report::Kind::Received: c->on_received(r.when, r.frame); break;
-        case Report::Kind::State:
+    Report r{};
+    while (next_due(t, r)) {
+        if (r.kind == Report::Kind::State || r.kind == Report::Kind::Counters)
             published_[r.node] = r.counters;
-            c->on_state(r.when, r.counters);
-            if (state_observer_)
-                state_observer_(r.when, r.node, r.counters);
-            break;
-        case Report::Kind::Counters: published_[r.node] = r.counters; break;
-        case Report::Kind::Log:
-            if (observer_)
-                observer_(r.when, r.frame);
-            break;
-        }
+        if (!r.posted)
+            deliver(*nodes_[r.node].controller(), r);
+        if (r.kind == Report::Kind::State && state_observer_)
+            state_observer_(r.when, r.node, r.counters);
+        if (r.kind == Report::Kind::Log && observer_)
+            observer_(r.when, r.frame);
     }
 }
 

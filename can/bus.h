@@ -32,12 +32,28 @@ struct NodeConfig {
     unsigned sjw_permille = 125;    // synchronisation jump width: 1 TQ of an 8-TQ bit
 };
 
+// A controller on a clock of its own (an MCU's CAN module) may take what
+// the bus has for it as soon as the bus knows it: each report, stamped with
+// its time, in time order, posted while the controller's clock stands at or
+// before that time.  Its owner makes the report's callback (deliver()) when
+// its clock gets there, so the bus need not stop every MCU at each report
+// (decisions C23).
+class Inbox {
+public:
+    virtual ~Inbox() = default;
+    virtual void post(const Report &r) = 0;
+};
+
+// The callback a report makes on its node's controller, if any.
+void deliver(Controller &c, const Report &r);
+
 class Bus : private NodeHost {
 public:
     explicit Bus(uint64_t bit_ns);
 
-    // Returns the node's number (0, 1, ...), as fault SPECs name it.
-    int attach(Controller &c, NodeConfig config = {});
+    // Returns the node's number (0, 1, ...), as fault SPECs name it.  With an
+    // inbox, the controller's reports go there instead of to its callbacks.
+    int attach(Controller &c, NodeConfig config = {}, Inbox *inbox = nullptr);
     // The node's bit clock changes from its first cell at or after `when`
     // (>= now()), as a controller leaving configuration mode with new bit
     // timing does; a node caught inside traffic then integrates (11
@@ -48,14 +64,17 @@ public:
     // The node has a frame to offer from `when` (>= now()).  The bus asks
     // next_frame() at each chance to send until it answers none.
     // retime and frame_ready for different nodes may run on several threads
-    // at once, with nothing else of the bus but now(), timing() and counters().
+    // at once, with nothing else of the bus but now(), timing() and counters()
+    // (an inbox's owner has its own).
     void frame_ready(int node, uint64_t when);
 
     // Runs the bus to `t` (an earlier t does nothing): every callback due by
     // then is made, in time order.
     void advance_to(uint64_t t);
     uint64_t now() const { return now_; }
-    // No callback happens before this time (kForever if none is coming).
+    // No callback happens before this time (kForever if none is coming), and
+    // nothing is asked of the controllers: reports posted to inboxes and
+    // what only the observers see do not count.
     uint64_t next_event_time();
 
     NodeTiming timing(int node) const;
@@ -96,6 +115,7 @@ private:
     void take_changes();
     void step(uint64_t t);
     void release(uint64_t t);
+    bool next_due(uint64_t t, Report &r);
     bool quiescent() const;
     uint64_t quiet_until() const;
     uint64_t next_change_after(uint64_t t) const;
@@ -114,6 +134,7 @@ private:
     uint64_t now_ = 0;
     uint64_t engine_ = 0; // the engine has processed every event before this
     std::vector<Node> nodes_;
+    std::vector<Inbox *> inboxes_; // by node, or null
     std::vector<Counters> published_;
     std::vector<uint8_t> changed_; // by node: retimed or asked to send since take_changes (bytes: one thread each)
     std::atomic<bool> any_changed_{false}; // some node is marked (set by any thread)
@@ -139,7 +160,11 @@ private:
             return a.when != b.when ? a.when > b.when : a.seq > b.seq;
         }
     };
+    // Reports to release at their times: those a controller's callback takes
+    // (windows end there), and those for the bus's own record and its
+    // observers alone, released in the same order as the bus passes them.
     std::priority_queue<Report, std::vector<Report>, Later> reports_;
+    std::priority_queue<Report, std::vector<Report>, Later> records_;
     std::function<void(uint64_t, const Frame &)> observer_;
     std::function<void(uint64_t, int, const Counters &)> state_observer_;
     Stats stats_;

@@ -28,6 +28,7 @@ struct Report {
     Frame frame{};
     Counters counters{};
     uint64_t seq = 0;
+    bool posted = false; // the bus gave it to the node's Inbox: its controller has it
 };
 
 class NodeHost {

@@ -3,6 +3,8 @@
 #include "can/bus.h"
 #include "pic18/sfr_map.h"
 
+#include <stdexcept>
+
 namespace pic18 {
 
 namespace b = pic18::bits;
@@ -51,7 +53,8 @@ uint64_t field(uint8_t reg, unsigned pos, unsigned width) { return (reg >> pos) 
 } // namespace
 
 CanModule::CanModule(Core &core, SfrBus &bus, InterruptController &irq, uint64_t tcy_ps)
-    : core_(core), bus_(bus), irq_(irq), tcy_ps_(tcy_ps), loopback_(this, &CanModule::on_loopback) {
+    : core_(core), bus_(bus), irq_(irq), tcy_ps_(tcy_ps), loopback_(this, &CanModule::on_loopback),
+      report_(this, &CanModule::on_report) {
     // CANCON resets to configuration mode (0x80) and so does CANSTAT's OPMODE.
     // BRGCON1-3 and the filters and masks take writes only in configuration
     // mode; COMSTAT's overflow bits stay set until firmware clears them, its
@@ -87,7 +90,7 @@ CanModule::CanModule(Core &core, SfrBus &bus, InterruptController &irq, uint64_t
 
 int CanModule::attach(can::Bus &bus) {
     can_bus_ = &bus;
-    node_ = bus.attach(*this);
+    node_ = bus.attach(*this, {}, this);
     return node_;
 }
 
@@ -110,8 +113,6 @@ std::optional<can::NodeTiming> CanModule::timing() {
     uint64_t sample = 1 + (field(c2, b::BRGCON2::PRSEG, 3) + 1) + (field(c2, b::BRGCON2::SEG1PH, 3) + 1);
     return can::NodeTiming{bit_ps() / 1000, sample * tq, (field(c1, b::BRGCON1::SJW, 2) + 1) * tq};
 }
-
-can::Counters CanModule::counters() const { return can_bus_ ? can_bus_->counters(node_) : can::Counters{}; }
 
 void CanModule::stop(const std::string &why) {
     if (fault_.empty())
@@ -514,6 +515,40 @@ void CanModule::overflow(unsigned comstat_bit) {
     ++stats_.overflows;
     bus_.set_bit(sfr::COMSTAT, comstat_bit, true);
     irq_.raise(Irq::ERR);
+}
+
+// ---- Reports from the bus ----
+
+// The bus posts between windows, with this MCU at or before the report's
+// cycle (its windows end no later than the bus's next step, which makes
+// every report), in its own order.  Counters that stay as they were (every
+// frame without an error, counters at 0) change nothing here: an event for
+// them would only keep the MCU from being parked (decisions J3).
+void CanModule::post(const can::Report &r) {
+    uint64_t at = to_cycle(r.when);
+    if (at < core_.now())
+        throw std::logic_error("CAN report posted after its cycle");
+    bool counters = r.kind == can::Report::Kind::Counters || r.kind == can::Report::Kind::State;
+    if (counters && r.kind == can::Report::Kind::Counters && r.counters == posted_counters_)
+        return;
+    if (counters)
+        posted_counters_ = r.counters;
+    inbox_.push_back(r);
+    if (!report_.armed() || at < report_.when())
+        core_.schedule(report_, at);
+}
+
+void CanModule::on_report(void *self, uint64_t when) {
+    auto *m = static_cast<CanModule *>(self);
+    while (!m->inbox_.empty() && m->to_cycle(m->inbox_.front().when) <= when) {
+        can::Report r = std::move(m->inbox_.front());
+        m->inbox_.pop_front();
+        if (r.kind == can::Report::Kind::State || r.kind == can::Report::Kind::Counters)
+            m->counters_ = r.counters;
+        can::deliver(*m, r);
+    }
+    if (!m->inbox_.empty())
+        m->core_.schedule(m->report_, m->to_cycle(m->inbox_.front().when));
 }
 
 // ---- Error states ----

@@ -12,9 +12,10 @@
 // confinement for this node; PIR3 gets RXBnIF, TXBnIF, ERRIF and IRXIF.
 //
 // The protocol itself (arbitration, stuffing, ACK, error frames, counters)
-// is the bus's: this class is its can::Controller.  Bus callbacks arrive in
-// bus time; a System ends its windows at the bus's events, so the core is at
-// the callback's cycle when the effect is applied.
+// is the bus's: this class is its can::Controller.  The bus posts what it
+// has for this node to its inbox as soon as it knows it, and the module
+// applies each report at the first cycle at or after its bus time, an event
+// on its own core: the bus's reports do not end lock-step windows (C23).
 #pragma once
 
 #include "can/bus.h"
@@ -24,6 +25,7 @@
 #include "periph/interrupts.h"
 
 #include <array>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,7 +40,7 @@ struct CanStats {
     uint64_t lost_arbitration = 0;
 };
 
-class CanModule : public can::Controller {
+class CanModule : public can::Controller, private can::Inbox {
 public:
     // OPMODE/REQOP codes.
     enum class Mode : uint8_t { Normal = 0, Disable = 1, Loopback = 2, ListenOnly = 3, Config = 4 };
@@ -54,7 +56,8 @@ public:
     // The bit time BRGCON1-3 give, in picoseconds: (1 + PRSEG + SEG1PH +
     // SEG2PH) TQ with TQ = 2(BRP+1)/Fosc.
     uint64_t bit_ps() const;
-    can::Counters counters() const;
+    // This node's error counters as of now (the last report applied).
+    const can::Counters &counters() const { return counters_; }
     const CanStats &stats() const { return stats_; }
     // The reason the run must stop (a setting the model does not cover), or empty.
     const std::string &fault() const { return fault_; }
@@ -131,11 +134,16 @@ private:
     void set_comstat(const can::Counters &c);
     void stop(const std::string &why);
 
+    // can::Inbox
+    void post(const can::Report &r) override;
+    static void on_report(void *self, uint64_t when);
+
     Core &core_;
     SfrBus &bus_;
     InterruptController &irq_;
     uint64_t tcy_ps_;
     Event loopback_;
+    Event report_; // at the cycle of the first report in inbox_
     can::Bus *can_bus_ = nullptr;
     int node_ = -1;
     // The buffers' bytes live here, not in SfrBus storage (RXB0 and the
@@ -149,6 +157,10 @@ private:
     // reads each bit's mode even when the MCU ran ahead of it.
     std::vector<std::pair<uint64_t, Mode>> modes_{{0, Mode::Config}};
     std::optional<Mode> requested_;
+    // Reports posted and not yet applied, in the bus's order; the counters
+    // the last applied one carried, and the last posted one.
+    std::deque<can::Report> inbox_;
+    can::Counters counters_, posted_counters_;
     CanStats stats_;
     std::string fault_;
 };

@@ -627,3 +627,92 @@ TEST(CanBus, SilentNodeNeitherAcknowledgesNorSendsErrorFlagsButReceives) {
     }
     EXPECT_EQ(logs[0], logs[1]);
 }
+
+namespace {
+// A node on a clock of its own, as an MCU's CAN module: it keeps what the
+// bus posts and makes the callbacks itself as its clock passes them.
+struct InboxNode : TestNode, Inbox {
+    std::deque<Report> inbox;
+    uint64_t clock = 0;
+    bool late = false; // a report came for a time its clock had passed
+    void post(const Report &r) override {
+        late = late || r.when < clock;
+        inbox.push_back(r);
+    }
+    void run_to(uint64_t t) {
+        clock = t;
+        for (; !inbox.empty() && inbox.front().when <= t; inbox.pop_front())
+            deliver(*this, inbox.front());
+    }
+};
+
+struct Driven {
+    std::vector<std::string> events;
+    std::string candump;
+    std::vector<Counters> counters;
+    uint64_t windows = 0;
+    bool late = false;
+};
+
+// traffic()'s requests on three nodes, the bus driven as a System drives it:
+// windows end at its next event or at a request, the nodes run to the end
+// (making the callbacks due by then, with inboxes), then the bus gets there.
+Driven driven(const std::vector<std::string> &specs, bool inboxes) {
+    Bus bus(kBit);
+    std::vector<InboxNode> n(3);
+    for (auto &x : n)
+        bus.attach(x, NodeConfig{}, inboxes ? &x : nullptr);
+    for (const auto &s : specs)
+        bus.add_fault(parse_fault(s));
+    std::ostringstream log;
+    CandumpWriter w(log);
+    bus.on_frame([&](uint64_t t, const Frame &f) { w.write(t, f); });
+    Driven d;
+    auto window_to = [&](uint64_t t) {
+        ++d.windows;
+        for (auto &x : n)
+            x.run_to(t);
+        bus.advance_to(t);
+    };
+    for (int i = 0; i <= 40; ++i) {
+        uint64_t t = static_cast<uint64_t>(i) * 500000;
+        while (bus.next_event_time() < t)
+            window_to(bus.next_event_time());
+        window_to(t);
+        if (i == 40)
+            break;
+        send(bus, i % 3, n[i % 3], frame(0x100 + (i % 3) * 0x10 + i % 5, {uint8_t(i), 0xAA, 0x55}), t);
+        if (i % 4 == 0)
+            send(bus, (i + 1) % 3, n[(i + 1) % 3], frame(0x7F0 - i, {uint8_t(i)}, i % 8 == 0), t);
+    }
+    d.candump = log.str();
+    for (size_t i = 0; i < n.size(); ++i) {
+        for (auto &e : n[i].log)
+            d.events.push_back(std::to_string(i) + " " + e);
+        d.counters.push_back(bus.counters(static_cast<int>(i)));
+        d.late = d.late || n[i].late;
+    }
+    return d;
+}
+} // namespace
+
+// Nodes with inboxes (decisions C23) get every report before its time and,
+// making the callbacks at their own clocks, see what nodes called by the bus
+// see, faults and all; the bus stops them only to decide who sends.  Without
+// faults, of 40 request instants and 50 frames (10 contenders): a window to
+// each request and one to each frame's decision, against one more to each
+// frame's delivery, one to its transmitter's success and one to each of the
+// 10 losers' lost arbitration with callbacks at the bus's windows.
+TEST(CanBus, InboxNodesSeeWhatCalledNodesSeeWithWindowsOnlyToDecide) {
+    for (const auto &specs : kFaultCases) {
+        Driven called = driven(specs, false), posted = driven(specs, true);
+        EXPECT_FALSE(posted.late) << specs.size();
+        EXPECT_EQ(posted.events, called.events) << specs.size();
+        EXPECT_EQ(posted.candump, called.candump) << specs.size();
+        EXPECT_EQ(posted.counters, called.counters) << specs.size();
+        EXPECT_LE(posted.windows, called.windows) << specs.size();
+    }
+    Driven called = driven({}, false), posted = driven({}, true);
+    EXPECT_EQ(posted.windows, 41u + 50u);
+    EXPECT_EQ(called.windows, 41u + 50u + 50u + 50u + 10u);
+}
