@@ -66,15 +66,19 @@ public:
     // whose interrupted instruction's cycles the interrupt entry absorbs).
     uint64_t take_deferred() { return std::exchange(deferred_, 0); }
     // The firmware handed control back at a window end inside sync: it stands
-    // at now() + deferred(), and nothing (no event, no request) is due up to
-    // `end` included.  For parking a spin loop (decisions J3).
+    // at now() + deferred().  For parking a spin loop (decisions J3).
     uint64_t deferred() const { return deferred_; }
-    bool quiet_through(uint64_t end) const { return attention_ == kNever && earliest_ > end; }
-    // The parked firmware as if it had run to `charged` and handed control
-    // back again at the window end `end` <= charged.
-    void park(uint64_t end, uint64_t charged) {
-        clock_->cycles = end;
-        deferred_ = charged - end;
+    // The parked firmware as if it had run to `charged` and crossed the
+    // horizon `due` <= charged there: time moves to `due` and what is due
+    // there happens as sync makes it happen, but for the interrupt
+    // controller's poll and the window's yield, which are the caller's.
+    void pass_parked(uint64_t due, uint64_t charged) {
+        clock_->cycles = due;
+        deferred_ = charged - due;
+        fire_due();
+        if (attention_ <= due)
+            attention_ = kNever;
+        update_horizon();
     }
     // Advance to `cycle` with no firmware running (used when main returned
     // and by tests): every event on the way fires at its cycle.

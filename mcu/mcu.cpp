@@ -121,30 +121,36 @@ void Mcu::skipped(const pic18_spin_loop *loop, uint64_t cycles) {
 
 // Decisions J3.  The fiber handed control back at the header check of a
 // parkable loop, one iteration after skipping to the window's end; only an
-// interrupt can end the loop.  If nothing is due in the next window either,
-// the fiber's header checks in it are replayed here instead of resuming it:
-// its sync returns (if the check is before the window's end) and each
-// iteration's check is a spin check, until one crosses the end.
+// interrupt can end the loop.  Its header checks in the next window are
+// replayed here instead of resuming it: its sync returns (if the check is
+// before the horizon), each iteration's check is a spin check, until one
+// crosses the horizon; what is due there happens, and if no interrupt then
+// wants to vector, on to the next horizon, up to the window's end.  When one
+// does, the fiber resumes there, in its sync, and takes it.
 bool Mcu::park(uint64_t end) {
     uint64_t n = core_.now() + core_.deferred();
     if (n != park_at_)
         return false;
     core_.set_window_end(end);
-    if (!core_.quiet_through(end) || irq_.wanted()) // an event due, or a flag raised at the last window's end
-        return false;
     const pic18_spin_loop *loop = park_loop_;
-    if (n < end) {
-        park_loop_ = nullptr; // as when rt_sync returns
-        for (n += loop->iter_cost; n < end; n += loop->iter_cost)
-            if (spin_repeats(loop, n, end)) {
-                uint64_t skip = Core::whole_iterations(n, end, loop->iter_cost);
-                skipped(loop, skip);
-                n += skip;
-            }
+    while (!irq_.wanted()) { // a flag raised at the last due point: the fiber takes it
+        uint64_t h = core_.horizon();
+        if (n < h) {
+            park_loop_ = nullptr; // as when rt_sync returns
+            for (n += loop->iter_cost; n < h; n += loop->iter_cost)
+                if (spin_repeats(loop, n, h)) {
+                    uint64_t skip = Core::whole_iterations(n, h, loop->iter_cost);
+                    skipped(loop, skip);
+                    n += skip;
+                }
+        }
+        core_.pass_parked(h, n);
+        if (h >= core_.window_end()) {
+            ++parked_windows_;
+            return true;
+        }
     }
-    core_.park(end, n);
-    ++parked_windows_;
-    return true;
+    return false;
 }
 
 void Mcu::isa_fault(void *ctx, const std::string &message) { rt_fault(ctx, message.c_str()); }
@@ -179,8 +185,10 @@ void Mcu::run_until(uint64_t cycle) {
     }
     if (core_.now() >= cycle)
         return;
-    if (park_loop_ && park(cycle))
+    if (park_loop_ && park(cycle)) {
+        check_fault();
         return;
+    }
     core_.set_window_end(cycle);
     ++fiber_resumes_;
     // The fiber resumes where it yielded, in the core's sync.

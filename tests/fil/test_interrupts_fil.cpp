@@ -214,7 +214,7 @@ TEST(FirmwarePointers, ComputedPointersReachTheRegisters) {
 struct Windowed {
     std::vector<uint64_t> edges;
     IsrStats high;
-    uint64_t skipped, resumes, parked, now;
+    uint64_t skipped, resumes, parked, now, tmr2_flags;
 };
 
 Windowed run_windowed(const std::string &fw, uint64_t window, uint64_t cycles, bool spin_ff = true) {
@@ -222,8 +222,9 @@ Windowed run_windowed(const std::string &fw, uint64_t window, uint64_t cycles, b
     EdgeRecorder rc0(m.pin("RC0"), "RC0");
     for (uint64_t end = window; end <= cycles; end += window)
         m.run_until(end);
-    return {edge_cycles(rc0, true), m.irq().stats(Vector::High), m.spin_skipped_cycles(),
-            m.fiber_resumes(),      m.parked_windows(),          m.now()};
+    return {edge_cycles(rc0, true),   m.irq().stats(Vector::High), m.spin_skipped_cycles(),
+            m.fiber_resumes(),        m.parked_windows(),          m.now(),
+            m.irq().raised(Irq::TMR2)};
 }
 
 TEST(SpinParking, IdleLoopParksAndChangesNothing) {
@@ -233,6 +234,24 @@ TEST(SpinParking, IdleLoopParksAndChangesNothing) {
     EXPECT_EQ(stepped.parked, 0u);
     EXPECT_EQ(parked.edges, stepped.edges);
     EXPECT_GE(parked.edges.size(), 15u); // a rise every 2 x 65 536 Tcy
+    EXPECT_EQ(parked.high.count, stepped.high.count);
+    EXPECT_EQ(parked.high.worst_latency, kDatasheetLatencyTcy);
+    EXPECT_EQ(parked.high.total_cycles, stepped.high.total_cycles);
+    EXPECT_EQ(parked.now, stepped.now);
+}
+
+// Events that raise no interrupt happen inside parked windows: Timer2's
+// flag every 100 Tcy (PR2 = 99 at 1:1, TMR2IE clear), four or five in each
+// 430-Tcy window, keep no window from being parked, and the edges, the
+// ISRs and the flags are those of the fiber run without fast-forward.
+TEST(SpinParking, EventsWithoutAnInterruptKeepTheLoopParked) {
+    Windowed parked = run_windowed("t0_toggle_ps256_t2", 430, 2'000'000);
+    Windowed stepped = run_windowed("t0_toggle_ps256_t2", 430, 2'000'000, false);
+    EXPECT_GT(parked.parked, 4 * parked.resumes); // 4 651 windows, 30 overflows
+    EXPECT_EQ(stepped.parked, 0u);
+    EXPECT_EQ(parked.tmr2_flags, stepped.tmr2_flags);
+    EXPECT_GE(parked.tmr2_flags, 2'000'000u / 100 - 1);
+    EXPECT_EQ(parked.edges, stepped.edges);
     EXPECT_EQ(parked.high.count, stepped.high.count);
     EXPECT_EQ(parked.high.worst_latency, kDatasheetLatencyTcy);
     EXPECT_EQ(parked.high.total_cycles, stepped.high.total_cycles);
