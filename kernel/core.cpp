@@ -14,10 +14,11 @@ void Core::schedule(Event &e, uint64_t at) {
     if (e.armed())
         unlink(e);
     e.when_ = at;
-    auto place = armed_.end();
-    while (place != armed_.begin() && place[-1]->when_ <= at)
-        --place;
-    armed_.insert(place, &e);
+    armed_.push_back(&e);
+    auto place = armed_.end() - 1;
+    for (; place != armed_.begin() && place[-1]->when_ <= at; --place)
+        *place = place[-1];
+    *place = &e;
     earliest_ = armed_.back()->when_;
     update_horizon();
 }
@@ -31,10 +32,12 @@ void Core::cancel(Event &e) {
 
 // Takes an armed event out of the queue and disarms it.
 void Core::unlink(Event &e) {
-    if (armed_.back() == &e)
-        armed_.pop_back();
-    else
-        armed_.erase(std::find(armed_.rbegin(), armed_.rend(), &e).base() - 1);
+    auto place = armed_.end() - 1;
+    while (*place != &e)
+        --place;
+    for (; place + 1 != armed_.end(); ++place)
+        *place = place[1];
+    armed_.pop_back();
     e.when_ = kNever;
     earliest_ = armed_.empty() ? kNever : armed_.back()->when_;
 }
