@@ -37,8 +37,10 @@ can::Bus &System::enable_can(uint64_t bit_ns) {
 }
 
 // The bus is caught up to now_; the window ends no later than its next
-// callback, so callbacks find every MCU at their cycle (an MCU that ran
-// ahead to the end of an earlier window waits there).
+// event (a decision, a callback to a controller without an inbox), so the
+// bus finds every MCU at its cycle there (an MCU that ran ahead to the end
+// of an earlier window waits there), and no MCU has passed a report it
+// posts to a CAN module (decisions C23).
 uint64_t System::window_end(uint64_t cycle) {
     uint64_t end = std::min(cycle, now_ + window_);
     if (!can_)
