@@ -88,12 +88,13 @@ void Core::pass_due_point() {
 }
 
 // Events due by now fire in time order, ties in arming order; a handler may
-// re-arm its own or other events.
+// re-arm its own or other events.  No firmware runs before the callers
+// update the horizon, so taking an event out leaves it as it is.
 void Core::fire_due() {
     while (earliest_ <= clock_->cycles) {
         Event *first = armed_.back();
         uint64_t when = first->when_;
-        cancel(*first);
+        unlink(*first);
         host_time::charged(host_time::Area::Peripherals, [first, when] { first->handler_(first->owner_, when); });
     }
 }
