@@ -36,6 +36,7 @@ int Bus::attach(Controller &c, NodeConfig config, Inbox *inbox) {
     nodes_.emplace_back(id, &c, bit, bit * config.sample_permille / 1000, bit * config.sjw_permille / 1000);
     inboxes_.push_back(inbox);
     published_.emplace_back();
+    reported_.emplace_back();
     changed_.push_back(0);
     return id;
 }
@@ -123,9 +124,16 @@ void Bus::take_changes() {
 
 // A node with an inbox takes what its controller gets at once; the bus
 // keeps the rest (published counters, what the observers see) as a record.
-// What no controller takes (a babbling fault's frames) is dropped.
+// What no controller takes (a babbling fault's frames) is dropped, and so
+// are counters as they were (every clean frame's, at 0): they change nothing.
 void Bus::report(Report r) {
     using K = Report::Kind;
+    if (r.kind == K::Counters || r.kind == K::State) {
+        Counters &last = reported_[static_cast<size_t>(r.node)];
+        if (r.kind == K::Counters && r.counters == last)
+            return;
+        last = r.counters;
+    }
     r.seq = seq_++;
     bool for_controller = r.kind != K::Log && r.kind != K::Counters && r.to_controller;
     bool record = r.kind == K::State || r.kind == K::Counters || r.kind == K::Log;

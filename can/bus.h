@@ -136,7 +136,8 @@ private:
     std::vector<Node> nodes_;
     std::vector<Inbox *> inboxes_; // by node, or null
     std::vector<Counters> published_;
-    std::vector<uint8_t> changed_; // by node: retimed or asked to send since take_changes (bytes: one thread each)
+    std::vector<Counters> reported_; // by node: the counters its last report carried
+    std::vector<uint8_t> changed_;   // by node: retimed or asked to send since take_changes (bytes: one thread each)
     std::atomic<bool> any_changed_{false}; // some node is marked (set by any thread)
     std::vector<Fault> faults_;
     std::vector<uint64_t> changes_; // times a stuck span or a disconnection starts or ends

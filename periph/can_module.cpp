@@ -521,18 +521,11 @@ void CanModule::overflow(unsigned comstat_bit) {
 
 // The bus posts between windows, with this MCU at or before the report's
 // cycle (its windows end no later than the bus's next step, which makes
-// every report), in its own order.  Counters that stay as they were (every
-// frame without an error, counters at 0) change nothing here: an event for
-// them would only keep the MCU from being parked (decisions J3).
+// every report), in its own order.
 void CanModule::post(const can::Report &r) {
     uint64_t at = to_cycle(r.when);
     if (at < core_.now())
         throw std::logic_error("CAN report posted after its cycle");
-    bool counters = r.kind == can::Report::Kind::Counters || r.kind == can::Report::Kind::State;
-    if (counters && r.kind == can::Report::Kind::Counters && r.counters == posted_counters_)
-        return;
-    if (counters)
-        posted_counters_ = r.counters;
     inbox_.push_back(r);
     if (!report_.armed() || at < report_.when())
         core_.schedule(report_, at);

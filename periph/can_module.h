@@ -157,10 +157,10 @@ private:
     // reads each bit's mode even when the MCU ran ahead of it.
     std::vector<std::pair<uint64_t, Mode>> modes_{{0, Mode::Config}};
     std::optional<Mode> requested_;
-    // Reports posted and not yet applied, in the bus's order; the counters
-    // the last applied one carried, and the last posted one.
+    // Reports posted and not yet applied, in the bus's order, and the
+    // counters the last applied one carried.
     std::deque<can::Report> inbox_;
-    can::Counters counters_, posted_counters_;
+    can::Counters counters_;
     CanStats stats_;
     std::string fault_;
 };
